@@ -1,0 +1,23 @@
+/*
+ * adem/adem.h -- the umbrella header: includes every public header of adem.
+ *
+ *   error.h     status codes, adem_strerror(), adem_error
+ *   params.h    adem_material, adem_model: defaults and validation
+ *   jkr.h       JKR normal force, pair scales, the look-up table, damping
+ *   friction.h  sliding and twisting resistance
+ *   rolling.h   rolling resistance
+ *   contact.h   contact geometry and history; all laws on one contact
+ *   version.h   ADEM_VERSION and adem_version()
+ */
+#ifndef ADEM_ADEM_H
+#define ADEM_ADEM_H
+
+#include "adem/version.h"
+#include "adem/error.h"
+#include "adem/params.h"
+#include "adem/jkr.h"
+#include "adem/friction.h"
+#include "adem/rolling.h"
+#include "adem/contact.h"
+
+#endif /* ADEM_ADEM_H */

@@ -1,0 +1,54 @@
+/*
+ * adem/error.h -- status codes and error messages.
+ *
+ * Every adem function that can fail returns an adem_status.  Functions
+ * that validate input also take an optional `adem_error *` into which
+ * they write a sentence naming the offending parameter, its value and the
+ * allowed range, e.g.
+ *
+ *     material.nu = 0.7 is out of range: the Poisson ratio must lie in (-1, 0.5)
+ *
+ * Passing NULL for the `adem_error *` is always allowed: the status is
+ * still returned, the message is simply not written.
+ *
+ * The library never prints and never calls exit(); reporting is the
+ * caller's job (the tools print err.message on stderr).
+ */
+#ifndef ADEM_ERROR_H
+#define ADEM_ERROR_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Status codes.  ADEM_OK is zero so that `if (status)` reads "if it failed". */
+typedef enum adem_status {
+  ADEM_OK = 0,      /* success */
+  ADEM_EINVAL,      /* a parameter is invalid (NaN, out of range, inconsistent) */
+  ADEM_EDOM,        /* an argument is outside the domain of a function */
+  ADEM_ENOMEM,      /* an allocation failed */
+  ADEM_EIO,         /* a file could not be read or written */
+  ADEM_EFORMAT      /* a file was read but its content is not what adem expects */
+} adem_status;
+
+/* Room for one message; long enough for a key, a value and a range. */
+#define ADEM_ERROR_MESSAGE_SIZE 256
+
+/* The detailed outcome of a failed call: the status again and a message. */
+typedef struct adem_error {
+  adem_status status;                     /* same value the function returned */
+  char message[ADEM_ERROR_MESSAGE_SIZE];  /* NUL-terminated, no trailing newline */
+} adem_error;
+
+/*
+ * A short, static, English description of a status code ("invalid
+ * parameter", ...).  Never returns NULL; unknown codes give "unknown
+ * status".  The string must not be freed.
+ */
+const char *adem_strerror(adem_status status);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* ADEM_ERROR_H */

@@ -1,0 +1,94 @@
+/*
+ * contact.c -- contact geometry, and the four laws run in order on one
+ * contact.
+ *
+ * physics.md sections 0 and 6.  This file holds no physics of its own:
+ * it computes n, delta and the relative velocities from the bodies'
+ * state, then calls the laws of jkr.c, friction.c and rolling.c in the
+ * order LAMMPS's GRANULAR package also uses (normal first, because every
+ * other law needs the contact radius a and F_ne it produces).
+ */
+#include <string.h>
+
+#include "adem/contact.h"
+#include "vec3.h"
+
+adem_status adem_contact_geom_pair(const double x_i[3], const double v_i[3],
+                                   const double omega_i[3], double r_i,
+                                   const double x_j[3], const double v_j[3],
+                                   const double omega_j[3], double r_j,
+                                   adem_contact_geom *geom)
+{
+  double dx[3], dist, spin[3];
+  int c;
+  for (c = 0; c < 3; c++)
+    dx[c] = x_j[c] - x_i[c];
+  dist = vec3_norm(dx);
+  if (!(dist > 0))
+    return ADEM_EDOM;
+  for (c = 0; c < 3; c++) {
+    geom->n[c] = dx[c] / dist;
+    spin[c] = r_i * omega_i[c] + r_j * omega_j[c];
+    geom->omega_rel[c] = omega_i[c] - omega_j[c];
+  }
+  geom->delta = r_i + r_j - dist;
+  geom->r_i = r_i;
+  geom->r_j = r_j;
+  /* v_rel = (v_i - v_j) + (r_i Omega_i + r_j Omega_j) x n */
+  vec3_cross(spin, geom->n, geom->v_rel);
+  for (c = 0; c < 3; c++)
+    geom->v_rel[c] += v_i[c] - v_j[c];
+  return ADEM_OK;
+}
+
+void adem_contact_geom_wall(const double x_i[3], const double v_i[3],
+                            const double omega_i[3], double r_i,
+                            double z_wall, adem_contact_geom *geom)
+{
+  /* The wall lies below: n = -z whatever z_i is, so that a sphere pushed
+     through the wall is still pushed back up.  The wall is at rest and
+     its contact point has no radius arm (r_j = 0). */
+  geom->n[0] = geom->n[1] = 0;
+  geom->n[2] = -1;
+  geom->delta = r_i - (x_i[2] - z_wall);
+  geom->r_i = r_i;
+  geom->r_j = 0;
+  /* v_rel = v_i + r_i Omega_i x n */
+  vec3_cross(omega_i, geom->n, geom->v_rel);
+  vec3_scale(geom->v_rel, r_i);
+  vec3_axpy(1.0, v_i, geom->v_rel);
+  memcpy(geom->omega_rel, omega_i, sizeof geom->omega_rel);
+}
+
+void adem_contact_eval(const adem_jkr_table *table, const adem_pair *pair,
+                       const adem_model *model, const adem_contact_geom *geom,
+                       double dt, adem_contact_history *history,
+                       adem_contact_force *out)
+{
+  double v_n = vec3_dot(geom->v_rel, geom->n);
+  int c;
+
+  memset(out, 0, sizeof *out);
+  adem_jkr_normal(table, pair, model, geom->delta, v_n, history->in_contact,
+                  &out->normal);
+  history->in_contact = out->normal.in_contact;
+  if (!out->normal.in_contact) {
+    memset(history->delta_t, 0, sizeof history->delta_t);
+    memset(history->xi, 0, sizeof history->xi);
+    history->phi_t = 0;
+    return;
+  }
+  adem_friction_slide(pair, model->mu_f, &out->normal, geom, dt,
+                      history->delta_t, &out->slide);
+  adem_rolling_resist(pair, model->theta_crit, &out->normal, geom, dt,
+                      history->xi, &out->roll);
+  adem_friction_twist(pair, model->mu_f, &out->normal, geom, dt,
+                      &history->phi_t, &out->twist);
+
+  /* The normal force on i is -F_n n (F_n > 0 pushes i away from j). */
+  for (c = 0; c < 3; c++) {
+    out->F_i[c] = -out->normal.F_n * geom->n[c] + out->slide.F[c];
+    out->T_i[c] = out->slide.T_i[c] + out->roll.T_i[c] + out->twist.T_i[c];
+    out->T_j[c] = out->slide.T_j[c] + out->roll.T_j[c] + out->twist.T_j[c];
+  }
+}

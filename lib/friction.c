@@ -1,0 +1,132 @@
+/*
+ * friction.c -- sliding (S9) and twisting (S10) resistance with adhesion.
+ *
+ * physics.md sections 3 and 5.  Symbols:
+ *
+ *   symbol     code      unit     meaning
+ *   delta_t    delta_t   m        sliding spring displacement (history)
+ *   v_s        v_s       m/s      sliding velocity, tangential part of v_rel
+ *   k_t        k_t       N/m      tangential stiffness 8 G* a
+ *   eta_t      eta       kg/s     tangential damping = eta_N (Marshall)
+ *   F_crit     F_crit    N        mu_f |F_ne + 2 F_C|                 (S9)
+ *   phi_t      phi_t     rad      twist angle (history)
+ *   Omega_T    omega_T   rad/s    (Omega_i - Omega_j) . n
+ *   k_Q        k_Q       N m/rad  k_t a^2 / 2
+ *   eta_Q      eta_Q     N m s    eta_t a^2 / 2
+ *   M_t,crit   M_crit    N m      (3 pi / 16) a F_crit              (S10)
+ *
+ * Both laws are "trial force, then cap": the spring is advanced as if the
+ * contact stuck, and if the resulting force exceeds the Coulomb-like
+ * limit the force is cut to the limit and the spring is reset to the
+ * length that produces exactly the capped force.  Resetting the spring
+ * (rather than only capping the force) is what makes a contact that slips
+ * and then reverses start sticking again at once, without first unwinding
+ * an over-stretched spring.
+ *
+ * Validity: Thornton's model assumes the only effect of adhesion on
+ * friction is the raised limit; micro-slip inside the contact area is
+ * ignored.
+ */
+#include <math.h>
+
+#include "adem/contact.h"
+#include "adem/friction.h"
+#include "vec3.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+double adem_friction_limit(const adem_pair *pair, double mu_f, double F_ne)
+{
+  return mu_f * fabs(F_ne + 2.0 * pair->F_c);   /* S9 */
+}
+
+void adem_friction_slide(const adem_pair *pair, double mu_f,
+                         const adem_normal *normal,
+                         const adem_contact_geom *geom, double dt,
+                         double delta_t[3], adem_slide *out)
+{
+  const double *n = geom->n;
+  const double eta = normal->eta_n;            /* eta_t = eta_N */
+  const double k_t = 8.0 * pair->G_eff * normal->a;
+  double v_s[3], F[3], F_len;
+  int c;
+
+  /* v_s = v_rel - (v_rel . n) n */
+  for (c = 0; c < 3; c++)
+    v_s[c] = geom->v_rel[c];
+  vec3_axpy(-vec3_dot(v_s, n), n, v_s);
+
+  /* Rotate the spring into today's tangent plane, then stretch it. */
+  vec3_to_tangent_plane(delta_t, n);
+  vec3_axpy(dt, v_s, delta_t);
+
+  /* Trial force, as if the contact sticks. */
+  for (c = 0; c < 3; c++)
+    F[c] = -k_t * delta_t[c] - eta * v_s[c];
+  F_len = vec3_norm(F);
+
+  out->F_crit = adem_friction_limit(pair, mu_f, normal->F_ne);
+  out->k_t = k_t;
+  out->slipped = 0;
+  out->E_slip = 0;
+  if (F_len > out->F_crit) {
+    double E_before = 0.5 * k_t * vec3_dot(delta_t, delta_t);
+    vec3_scale(F, out->F_crit / F_len);
+    /* The spring that gives exactly the capped force: F = -k_t delta_t - eta v_s. */
+    for (c = 0; c < 3; c++)
+      delta_t[c] = k_t > 0 ? -(F[c] + eta * v_s[c]) / k_t : 0;
+    out->slipped = 1;
+    out->E_slip = E_before - 0.5 * k_t * vec3_dot(delta_t, delta_t);
+    if (out->E_slip < 0)
+      out->E_slip = 0;   /* the dashpot part can make the reset lengthen the spring */
+  }
+  out->E_spring = 0.5 * k_t * vec3_dot(delta_t, delta_t);
+
+  for (c = 0; c < 3; c++)
+    out->F[c] = F[c];
+  /* Torque on i about its centre: the force acts at r_i n from it;
+     on j the force -F acts at -r_j n, giving the same sign. */
+  vec3_cross(n, F, out->T_i);
+  out->T_j[0] = out->T_i[0] * geom->r_j;
+  out->T_j[1] = out->T_i[1] * geom->r_j;
+  out->T_j[2] = out->T_i[2] * geom->r_j;
+  vec3_scale(out->T_i, geom->r_i);
+}
+
+void adem_friction_twist(const adem_pair *pair, double mu_f,
+                         const adem_normal *normal,
+                         const adem_contact_geom *geom, double dt,
+                         double *phi_t, adem_twist *out)
+{
+  const double a = normal->a;
+  const double k_t = 8.0 * pair->G_eff * a;
+  const double k_Q = 0.5 * k_t * a * a;
+  const double eta_Q = 0.5 * normal->eta_n * a * a;
+  const double omega_T = vec3_dot(geom->omega_rel, geom->n);
+  double M;
+  int c;
+
+  *phi_t += omega_T * dt;
+  M = -k_Q * *phi_t - eta_Q * omega_T;
+
+  out->M_crit = (3.0 * M_PI / 16.0) * a *
+                adem_friction_limit(pair, mu_f, normal->F_ne);   /* S10 */
+  out->k_Q = k_Q;
+  out->slipped = 0;
+  out->E_slip = 0;
+  if (fabs(M) > out->M_crit) {
+    double E_before = 0.5 * k_Q * *phi_t * *phi_t;
+    M = M > 0 ? out->M_crit : -out->M_crit;
+    *phi_t = k_Q > 0 ? -(M + eta_Q * omega_T) / k_Q : 0;
+    out->slipped = 1;
+    out->E_slip = fmax(0.0, E_before - 0.5 * k_Q * *phi_t * *phi_t);
+  }
+  out->E_spring = 0.5 * k_Q * *phi_t * *phi_t;
+  out->M = M;
+  for (c = 0; c < 3; c++) {
+    out->T_i[c] = M * geom->n[c];
+    out->T_j[c] = -out->T_i[c];
+  }
+}

@@ -1,0 +1,546 @@
+/*
+ * jkr.c -- JKR normal force: pair scales, the S4 curve, its exact
+ * inversion, the S5 look-up table, hysteresis and Marshall damping.
+ *
+ * physics.md sections 1-2; SI eqs. S3-S5.  Symbols:
+ *
+ *   symbol    code       unit   meaning
+ *   R         R          m      effective radius
+ *   E*        E_eff      Pa     effective modulus
+ *   w         w          J/m^2  work of adhesion
+ *   F_C       F_c        N      pull-off force (3/2) pi w R
+ *   a0        a0         m      contact radius at zero load
+ *   delta_C   delta_c    m      critical overlap a0^2 / (2 6^(1/3) R)
+ *   d         d          -      delta / delta_C
+ *   x         x          -      a / a0
+ *   F_hat     F_hat      -      F_ne / F_C
+ *
+ * The curve (S4):  F_hat = 4 x^3 - 4 x^(3/2),
+ *                  d     = 6^(1/3) (2 x^2 - (4/3) x^(1/2)).
+ *
+ * A well-conditioned variable.  Everything below is written in
+ *
+ *     s = x^(1/2),   t = s - s_sep,   s_sep = 6^(-1/3),
+ *
+ * t = 0 being separation (x = 6^(-2/3), d = -1).  Substituting into S4 and
+ * expanding about s_sep, the constant and linear terms vanish exactly
+ * (dd/dx = 0 at separation), leaving
+ *
+ *     (d + 1) / 6^(1/3) = h(t) = t^2 (12 s_sep^2 + 8 s_sep t + 2 t^2).   (J1)
+ *
+ * The quadratic in brackets has negative discriminant, so h > 0 for t != 0
+ * and h is increasing and convex for t >= 0: Newton's method started to
+ * the right of the root converges monotonically (J1 is how
+ * adem_jkr_invert() works).  Near separation J1 is solved for t ~ (d+1)^(1/2)
+ * without the cancellation that d + 1 -> 0 causes in S4 itself.
+ *
+ * The table abscissa.  F(d) has a square-root singularity at d = -1, so it
+ * is interpolated in
+ *
+ *     u = sign(t) (1 + d)^(1/2) = 6^(1/6) t (12 s_sep^2 + 8 s_sep t + 2 t^2)^(1/2),  (J2)
+ *
+ * which is a smooth, strictly increasing function of t (its derivative is
+ * proportional to 24 s^2 + 24 s t + 8 t^2 > 0) and continues through u = 0
+ * onto the unstable branch.  F_hat and x are then smooth functions of u,
+ * and a cubic spline in u has its full fourth-order accuracy right down to
+ * separation.
+ *
+ * Limits of validity: JKR assumes a Tabor parameter > 1 (compliant, strongly
+ * adhesive spheres) and small strains (a << R); neither is checked here.
+ */
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_spline.h>
+
+#include "adem/jkr.h"
+#include "internal.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+#define CBRT6      1.8171205928321397   /* 6^(1/3) */
+#define SIXTH6     1.3480061545972777   /* 6^(1/6) */
+#define S_SEP      0.55032120814910445  /* 6^(-1/3) = sqrt(x_sep) */
+#define S_SEP_M1  (-0.44967879185089555) /* s_sep - 1, for F near zero load */
+
+/* Knots past each end of the physical range; see adem_jkr_table_alloc(). */
+#define TABLE_MARGIN 16
+
+/* ------------------------------------------------------------------ */
+/* Pair properties                                                     */
+/* ------------------------------------------------------------------ */
+
+static int positive_finite(double v) { return v > 0 && v < INFINITY; }
+
+adem_status adem_jkr_pair_effective(double R, double m_eff, double E_eff,
+                                    double G_eff, double w, adem_pair *pair,
+                                    adem_error *err)
+{
+  adem_pair p;
+  if (!positive_finite(R))
+    return adem_error_set(err, ADEM_EINVAL, "pair.R = %g is out of range: the "
+                          "effective radius (m) must be > 0 and finite", R);
+  if (!positive_finite(m_eff))
+    return adem_error_set(err, ADEM_EINVAL, "pair.m_eff = %g is out of range: "
+                          "the effective mass (kg) must be > 0 and finite", m_eff);
+  if (!positive_finite(E_eff))
+    return adem_error_set(err, ADEM_EINVAL, "pair.E_eff = %g is out of range: "
+                          "the effective modulus (Pa) must be > 0 and finite",
+                          E_eff);
+  if (!positive_finite(G_eff))
+    return adem_error_set(err, ADEM_EINVAL, "pair.G_eff = %g is out of range: "
+                          "the effective shear modulus (Pa) must be > 0 and "
+                          "finite", G_eff);
+  if (!(w >= 0 && w < INFINITY))
+    return adem_error_set(err, ADEM_EINVAL, "pair.w = %g is out of range: the "
+                          "work of adhesion (J/m^2) must be >= 0 and finite", w);
+  p.R = R;
+  p.m_eff = m_eff;
+  p.E_eff = E_eff;
+  p.G_eff = G_eff;
+  p.w = w;
+  if (w > 0) {
+    /* S5 */
+    p.F_c = 1.5 * M_PI * w * R;
+    p.a0 = cbrt(9.0 * M_PI * w * R * R / (2.0 * E_eff));
+    p.delta_c = p.a0 * p.a0 / (2.0 * CBRT6 * R);
+  } else {
+    p.F_c = p.a0 = p.delta_c = 0;
+  }
+  *pair = p;
+  return adem_error_clear(err);
+}
+
+static adem_status check_radius(double r, const char *name, adem_error *err)
+{
+  if (!positive_finite(r))
+    return adem_error_set(err, ADEM_EINVAL, "%s = %g is out of range: the "
+                          "radius (m) must be > 0 and finite", name, r);
+  return ADEM_OK;
+}
+
+static double sphere_mass(double r, const adem_material *m)
+{
+  return m->rho * (4.0 / 3.0) * M_PI * r * r * r;
+}
+
+/* 1/E* contribution (1 - nu^2)/E and 1/G* contribution (2 - nu)/G of one body. */
+static double compliance_normal(const adem_material *m)
+{
+  return (1.0 - m->nu * m->nu) / m->E;
+}
+
+static double compliance_shear(const adem_material *m)
+{
+  double G = m->E / (2.0 * (1.0 + m->nu));
+  return (2.0 - m->nu) / G;
+}
+
+adem_status adem_jkr_pair(double r_i, const adem_material *mat_i,
+                          double r_j, const adem_material *mat_j, double w,
+                          adem_pair *pair, adem_error *err)
+{
+  adem_status status;
+  double m_i, m_j;
+  if ((status = check_radius(r_i, "r_i", err)) ||
+      (status = check_radius(r_j, "r_j", err)) ||
+      (status = adem_material_validate(mat_i, "material_i", err)) ||
+      (status = adem_material_validate(mat_j, "material_j", err)))
+    return status;
+  m_i = sphere_mass(r_i, mat_i);
+  m_j = sphere_mass(r_j, mat_j);
+  /* S3 */
+  return adem_jkr_pair_effective(
+      r_i * r_j / (r_i + r_j), m_i * m_j / (m_i + m_j),
+      1.0 / (compliance_normal(mat_i) + compliance_normal(mat_j)),
+      1.0 / (compliance_shear(mat_i) + compliance_shear(mat_j)), w, pair, err);
+}
+
+adem_status adem_jkr_pair_wall(double r_i, const adem_material *mat_i,
+                               const adem_material *wall, double w,
+                               adem_pair *pair, adem_error *err)
+{
+  adem_status status;
+  if ((status = check_radius(r_i, "r_i", err)) ||
+      (status = adem_material_validate(mat_i, "material_i", err)) ||
+      (status = adem_material_validate(wall, "wall", err)))
+    return status;
+  /* physics.md 6: the wall is a sphere of infinite radius and mass. */
+  return adem_jkr_pair_effective(
+      r_i, sphere_mass(r_i, mat_i),
+      1.0 / (compliance_normal(mat_i) + compliance_normal(wall)),
+      1.0 / (compliance_shear(mat_i) + compliance_shear(wall)), w, pair, err);
+}
+
+/* ------------------------------------------------------------------ */
+/* The dimensionless curve                                             */
+/* ------------------------------------------------------------------ */
+
+void adem_jkr_parametric(double x, double *d, double *F_hat)
+{
+  double s = sqrt(x);             /* x^(1/2) */
+  double x32 = x * s;             /* x^(3/2) */
+  if (d != NULL)
+    *d = CBRT6 * (2.0 * x * x - (4.0 / 3.0) * s);
+  if (F_hat != NULL)
+    *F_hat = 4.0 * x * x * x - 4.0 * x32;
+}
+
+/* J1's right-hand side h(t) and its derivative. */
+static double h_of_t(double t)
+{
+  return t * t * (12.0 * S_SEP * S_SEP + 8.0 * S_SEP * t + 2.0 * t * t);
+}
+
+static double dh_dt(double t)
+{
+  return t * (24.0 * S_SEP * S_SEP + 24.0 * S_SEP * t + 8.0 * t * t);
+}
+
+/*
+ * Solves h(t) = c for t >= 0 (c >= 0).  Both t0 = (c / (12 s_sep^2))^(1/2)
+ * and t0 = (c/2)^(1/4) satisfy h(t0) >= c (each drops positive terms of
+ * h), so the smaller is a start to the right of the root; from there the
+ * Newton iterates of an increasing convex function decrease monotonically
+ * to the root, and the loop stops when round-off ends the decrease.
+ */
+static double solve_t(double c)
+{
+  double t, t_next;
+  int i;
+  if (c <= 0)
+    return 0;
+  t = fmin(sqrt(c / (12.0 * S_SEP * S_SEP)), sqrt(sqrt(0.5 * c)));
+  for (i = 0; i < 200; i++) {
+    t_next = t - (h_of_t(t) - c) / dh_dt(t);
+    if (!(t_next < t))
+      break;
+    t = t_next;
+  }
+  return t;
+}
+
+/* F_hat and x at a point t of the curve.  F_hat = 4 s^3 (s^3 - 1) with
+   s^3 - 1 = (s - 1)(s^2 + s + 1) keeps accuracy near zero load (s = 1). */
+static void curve_at_t(double t, double *F_hat, double *x)
+{
+  double s = S_SEP + t;
+  double s3 = s * s * s;
+  double s3_m1 = (S_SEP_M1 + t) * (s * s + s + 1.0);
+  if (F_hat != NULL)
+    *F_hat = 4.0 * s3 * s3_m1;
+  if (x != NULL)
+    *x = s * s;
+}
+
+/* The table abscissa u of J2 at t. */
+static double u_of_t(double t)
+{
+  return SIXTH6 * t * sqrt(12.0 * S_SEP * S_SEP + 8.0 * S_SEP * t + 2.0 * t * t);
+}
+
+adem_status adem_jkr_invert(double d, double *F_hat, double *x)
+{
+  if (!(d >= -1.0))
+    return ADEM_EDOM;
+  curve_at_t(solve_t((d + 1.0) / CBRT6), F_hat, x);
+  return ADEM_OK;
+}
+
+adem_status adem_jkr_x_of_force(double F_hat, int branch, double *x)
+{
+  /*
+   * The SI's a^3 = (3R/4E*) [F + 3 pi w R +/- (6 pi w R F + (3 pi w R)^2)^(1/2)]
+   * becomes, in units of a0 and F_C, x^3 = (1/4)[F_hat + 2 +/- 2 (F_hat+1)^(1/2)]
+   * = ((1 +/- (1 + F_hat)^(1/2)) / 2)^2.  That is the quadratic
+   * 4 y^2 - 4 y - F_hat = 0 for y = x^(3/2), i.e. S4 itself solved for y:
+   * y = (1 +/- (1 + F_hat)^(1/2)) / 2, computed in that form to avoid the
+   * cancellation of the "-" root.
+   */
+  double y;
+  if (branch == 1) {
+    if (!(F_hat >= -1.0))
+      return ADEM_EDOM;
+    y = 0.5 * (1.0 + sqrt(1.0 + F_hat));
+  } else if (branch == -1) {
+    if (!(F_hat >= -1.0 && F_hat <= -5.0 / 9.0))
+      return ADEM_EDOM;
+    y = 0.5 * (1.0 - sqrt(1.0 + F_hat));
+  } else {
+    return ADEM_EDOM;
+  }
+  *x = cbrt(y * y);
+  return ADEM_OK;
+}
+
+/* P(x) of adem_jkr_energy_hat(): the antiderivative of F_hat dd/dx. */
+static double energy_antiderivative(double x)
+{
+  double s = sqrt(x);
+  return CBRT6 * ((16.0 / 5.0) * x * x * x * x * x
+                  - (16.0 / 3.0) * x * x * x * s
+                  + (4.0 / 3.0) * x * x);
+}
+
+adem_status adem_jkr_energy_hat(double d, double *U_hat)
+{
+  double x;
+  adem_status status = adem_jkr_invert(d, NULL, &x);
+  if (status)
+    return status;
+  *U_hat = energy_antiderivative(x)
+           - energy_antiderivative(ADEM_JKR_X_FIRST_TOUCH);
+  return ADEM_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* The look-up table                                                   */
+/* ------------------------------------------------------------------ */
+
+struct adem_jkr_table {
+  size_t n;           /* knots on the physical range */
+  size_t n_all;       /* n + 2 TABLE_MARGIN */
+  double u_max;       /* u at d_max: the last physical knot */
+  double *u;          /* n_all abscissae (J2) */
+  double *d;          /* n_all overlaps d = u^2 - 1 (for the knots view) */
+  double *F_hat;      /* n_all values */
+  double *x;          /* n_all values */
+  gsl_spline *spline_F;
+  gsl_spline *spline_x;
+  adem_jkr_table_info info;
+};
+
+void adem_jkr_table_free(adem_jkr_table *table)
+{
+  if (table == NULL)
+    return;
+  gsl_spline_free(table->spline_F);
+  gsl_spline_free(table->spline_x);
+  free(table->u);
+  free(table->d);
+  free(table->F_hat);
+  free(table->x);
+  free(table);
+}
+
+/* Spline values at u, which the caller guarantees lies inside the knots. */
+static void table_lookup(const adem_jkr_table *table, double u,
+                         double *F_hat, double *x)
+{
+  if (F_hat != NULL)
+    *F_hat = gsl_spline_eval(table->spline_F, u, NULL);
+  if (x != NULL)
+    *x = gsl_spline_eval(table->spline_x, u, NULL);
+}
+
+/* Measures the error at the midpoint (in t) of every physical interval. */
+static void table_measure(adem_jkr_table *table, double h)
+{
+  size_t k;
+  double err_F = 0, err_x = 0;
+  for (k = 0; k + 1 < table->n; k++) {
+    double t = (k + 0.5) * h, F_exact, x_exact, F_tab, x_tab;
+    curve_at_t(t, &F_exact, &x_exact);
+    table_lookup(table, u_of_t(t), &F_tab, &x_tab);
+    err_F = fmax(err_F, fabs(F_tab - F_exact) / fmax(1.0, fabs(F_exact)));
+    err_x = fmax(err_x, fabs(x_tab - x_exact) / fmax(1.0, x_exact));
+  }
+  table->info.max_error_F = err_F;
+  table->info.max_error_x = err_x;
+}
+
+adem_jkr_table *adem_jkr_table_alloc(size_t n, double d_max, adem_error *err)
+{
+  adem_jkr_table *table;
+  gsl_error_handler_t *old_handler;
+  double x_max, t_max, h;
+  size_t k;
+  int failed = 0;
+
+  if (n < 16 || n > 10000000) {
+    adem_error_set(err, ADEM_EINVAL, "table n = %lu is out of range: the "
+                   "number of knots must be in [16, 10000000]",
+                   (unsigned long)n);
+    return NULL;
+  }
+  if (!(d_max > 0 && d_max <= 1e6)) {
+    adem_error_set(err, ADEM_EINVAL, "table d_max = %g is out of range: the "
+                   "largest tabulated delta/delta_C must be in (0, 1e6]",
+                   d_max);
+    return NULL;
+  }
+  table = calloc(1, sizeof *table);
+  if (table == NULL) {
+    adem_error_set(err, ADEM_ENOMEM, "out of memory allocating the JKR table");
+    return NULL;
+  }
+  table->n = n;
+  table->n_all = n + 2 * TABLE_MARGIN;
+  table->u = malloc(table->n_all * sizeof(double));
+  table->d = malloc(table->n_all * sizeof(double));
+  table->F_hat = malloc(table->n_all * sizeof(double));
+  table->x = malloc(table->n_all * sizeof(double));
+
+  /* GSL reports allocation failure through its handler, which by default
+     aborts; a library must not, so the handler is off while we build. */
+  old_handler = gsl_set_error_handler_off();
+  if (table->u && table->d && table->F_hat && table->x) {
+    table->spline_F = gsl_spline_alloc(gsl_interp_cspline, table->n_all);
+    table->spline_x = gsl_spline_alloc(gsl_interp_cspline, table->n_all);
+  }
+  if (table->spline_F == NULL || table->spline_x == NULL) {
+    gsl_set_error_handler(old_handler);
+    adem_jkr_table_free(table);
+    adem_error_set(err, ADEM_ENOMEM, "out of memory allocating the JKR table "
+                   "(%lu knots)", (unsigned long)n);
+    return NULL;
+  }
+
+  /* Knots uniform in t from separation (t = 0) to d_max, plus the margins. */
+  adem_jkr_invert(d_max, NULL, &x_max);
+  t_max = sqrt(x_max) - S_SEP;
+  h = t_max / (double)(n - 1);
+  for (k = 0; k < table->n_all; k++) {
+    double t = ((double)k - TABLE_MARGIN) * h;
+    double u = u_of_t(t);
+    table->u[k] = u;
+    table->d[k] = CBRT6 * h_of_t(t) - 1.0;  /* J1 */
+    curve_at_t(t, &table->F_hat[k], &table->x[k]);
+  }
+  /* The knots of the physical range are exact: d = -1 and d = d_max. */
+  table->d[TABLE_MARGIN] = -1.0;
+  table->d[TABLE_MARGIN + n - 1] = d_max;
+  table->u_max = table->u[TABLE_MARGIN + n - 1];
+
+  failed |= gsl_spline_init(table->spline_F, table->u, table->F_hat,
+                            table->n_all);
+  failed |= gsl_spline_init(table->spline_x, table->u, table->x, table->n_all);
+  gsl_set_error_handler(old_handler);
+  if (failed) {
+    adem_jkr_table_free(table);
+    adem_error_set(err, ADEM_ENOMEM, "GSL could not build the JKR spline");
+    return NULL;
+  }
+
+  table->info.n = n;
+  table->info.d_min = -1.0;
+  table->info.d_max = d_max;
+  table_measure(table, h);
+  adem_error_clear(err);
+  return table;
+}
+
+adem_jkr_table_info adem_jkr_table_get_info(const adem_jkr_table *table)
+{
+  return table->info;
+}
+
+void adem_jkr_table_knots(const adem_jkr_table *table, const double **d,
+                          const double **F_hat, const double **x)
+{
+  if (d != NULL)
+    *d = table->d + TABLE_MARGIN;
+  if (F_hat != NULL)
+    *F_hat = table->F_hat + TABLE_MARGIN;
+  if (x != NULL)
+    *x = table->x + TABLE_MARGIN;
+}
+
+adem_status adem_jkr_table_eval(const adem_jkr_table *table, double d,
+                                double *F_hat, double *x)
+{
+  double u;
+  if (!(d >= -1.0))
+    return ADEM_EDOM;
+  u = sqrt(1.0 + d);
+  if (u > table->u_max)
+    return adem_jkr_invert(d, F_hat, x);
+  table_lookup(table, u, F_hat, x);
+  return ADEM_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* The contact law                                                     */
+/* ------------------------------------------------------------------ */
+
+int adem_jkr_force(const adem_jkr_table *table, const adem_pair *pair,
+                   adem_break_rule rule, double delta, int was_in_contact,
+                   double *F_ne, double *a)
+{
+  double d, F_hat, x;
+
+  if (pair->w == 0) {
+    /* Hertz: in contact exactly while pressed. */
+    if (delta > 0) {
+      double a_h = sqrt(pair->R * delta);
+      *F_ne = (4.0 / 3.0) * pair->E_eff * a_h * delta;  /* (4/3) E* R^(1/2) delta^(3/2) */
+      *a = a_h;
+      return 1;
+    }
+    *F_ne = *a = 0;
+    return 0;
+  }
+
+  d = delta / pair->delta_c;
+  if (was_in_contact) {
+    double d_break = rule == ADEM_BREAK_LOAD ? ADEM_JKR_D_MAX_TENSION : -1.0;
+    if (!(d > d_break)) {
+      *F_ne = *a = 0;
+      return 0;
+    }
+  } else if (!(d >= 0)) {
+    *F_ne = *a = 0;
+    return 0;
+  }
+
+  if (table != NULL)
+    adem_jkr_table_eval(table, d, &F_hat, &x);
+  else
+    adem_jkr_invert(d, &F_hat, &x);
+  *F_ne = pair->F_c * F_hat;
+  *a = pair->a0 * x;
+  return 1;
+}
+
+double adem_jkr_energy(const adem_pair *pair, double delta, int in_contact)
+{
+  double U_hat;
+  if (!in_contact)
+    return 0;
+  if (pair->w == 0)
+    return delta > 0 ? (8.0 / 15.0) * pair->E_eff * sqrt(pair->R) *
+                       delta * delta * sqrt(delta)
+                     : 0;
+  if (adem_jkr_energy_hat(delta / pair->delta_c, &U_hat))
+    return 0;
+  return pair->F_c * pair->delta_c * U_hat;
+}
+
+double adem_jkr_stiffness(const adem_pair *pair, double a)
+{
+  return (4.0 / 3.0) * pair->E_eff * a;
+}
+
+double adem_jkr_damping(const adem_pair *pair, double alpha_n, double a)
+{
+  return alpha_n * sqrt(pair->m_eff * adem_jkr_stiffness(pair, a));
+}
+
+void adem_jkr_normal(const adem_jkr_table *table, const adem_pair *pair,
+                     const adem_model *model, double delta, double v_n,
+                     int was_in_contact, adem_normal *out)
+{
+  out->in_contact = adem_jkr_force(table, pair, model->break_rule, delta,
+                                   was_in_contact, &out->F_ne, &out->a);
+  if (out->in_contact) {
+    out->eta_n = adem_jkr_damping(pair, model->alpha_n, out->a);
+    out->F_nd = out->eta_n * v_n;
+  } else {
+    out->eta_n = out->F_nd = 0;
+  }
+  out->F_n = out->F_ne + out->F_nd;
+}

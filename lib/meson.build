@@ -1,0 +1,32 @@
+subdir('adem')
+
+adem_headers = files(
+  'adem/adem.h', 'adem/error.h', 'adem/params.h', 'adem/jkr.h',
+  'adem/friction.h', 'adem/rolling.h', 'adem/contact.h')
+
+adem_sources = files(
+  'error.c', 'params.c', 'jkr.c', 'friction.c', 'rolling.c', 'contact.c',
+  'version.c')
+
+adem_inc = include_directories('.')
+
+libadem = library('adem', adem_sources,
+  include_directories : adem_inc,
+  dependencies : [m_dep, gsl_dep],
+  version : meson.project_version(),
+  install : true)
+
+install_headers(adem_headers, version_h, subdir : 'adem')
+
+adem_dep = declare_dependency(
+  link_with : libadem,
+  include_directories : adem_inc,
+  dependencies : [m_dep, gsl_dep])
+meson.override_dependency('adem', adem_dep)
+
+pkg = import('pkgconfig')
+pkg.generate(libadem,
+  name : 'adem',
+  description : 'Adhesive discrete-element simulation (JKR contact mechanics)',
+  subdirs : [],
+  requires : ['gsl'])

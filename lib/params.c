@@ -1,0 +1,151 @@
+/*
+ * params.c -- defaults and validation of material and model parameters.
+ *
+ * The defaults are physics.md section 11.  Validation is written as one
+ * table of rules per struct so that every rule, its message and its test
+ * case line up; each rule states the allowed range in words that appear
+ * verbatim in the error message.
+ */
+#include <math.h>
+#include <stddef.h>
+
+#include <gsl/gsl_poly.h>
+
+#include "adem/params.h"
+#include "internal.h"
+
+adem_material adem_material_default(void)
+{
+  adem_material m;
+  m.E = 1e8;     /* Pa, [decided here] physics.md 11 */
+  m.nu = 0.33;   /* [decided here] physics.md 11 */
+  m.rho = 2500;  /* kg/m^3, Table S1 */
+  return m;
+}
+
+adem_model adem_model_default(void)
+{
+  adem_model m;
+  m.w = 0.030;          /* J/m^2, Table S1 */
+  m.mu_f = 0.3;         /* SI text */
+  m.theta_crit = 0.01;  /* SI text, 0.6-1.0 % */
+  m.alpha_n = 0.4;      /* [decided here] physics.md 2 */
+  m.break_rule = ADEM_BREAK_DISPLACEMENT;
+  return m;
+}
+
+/* The kinds of range a scalar parameter can have. */
+typedef enum {
+  RANGE_POSITIVE,       /* 0 < v < inf */
+  RANGE_NONNEGATIVE,    /* 0 <= v < inf */
+  RANGE_POISSON,        /* -1 < v < 0.5 */
+  RANGE_UNIT_OPEN       /* 0 < v < 1 */
+} range_kind;
+
+typedef struct {
+  const char *field;     /* name as written in the struct and the config file */
+  size_t offset;         /* offsetof the double in the struct */
+  range_kind range;
+  const char *meaning;   /* what the field is, with its unit */
+} scalar_rule;
+
+static int in_range(double v, range_kind range)
+{
+  /* Written so that NaN fails every test. */
+  switch (range) {
+  case RANGE_POSITIVE:    return v > 0 && v < INFINITY;
+  case RANGE_NONNEGATIVE: return v >= 0 && v < INFINITY;
+  case RANGE_POISSON:     return v > -1 && v < 0.5;
+  case RANGE_UNIT_OPEN:   return v > 0 && v < 1;
+  }
+  return 0;
+}
+
+static const char *range_text(range_kind range)
+{
+  switch (range) {
+  case RANGE_POSITIVE:    return "> 0 and finite";
+  case RANGE_NONNEGATIVE: return ">= 0 and finite";
+  case RANGE_POISSON:     return "in (-1, 0.5)";
+  case RANGE_UNIT_OPEN:   return "in (0, 1)";
+  }
+  return "?";
+}
+
+static adem_status check_rules(const void *object, const scalar_rule *rules,
+                               size_t n_rules, const char *name,
+                               adem_error *err)
+{
+  size_t i;
+  for (i = 0; i < n_rules; i++) {
+    double v = *(const double *)((const char *)object + rules[i].offset);
+    if (!in_range(v, rules[i].range))
+      return adem_error_set(err, ADEM_EINVAL,
+                            "%s.%s = %g is out of range: %s must be %s",
+                            name, rules[i].field, v, rules[i].meaning,
+                            range_text(rules[i].range));
+  }
+  return adem_error_clear(err);
+}
+
+static const scalar_rule material_rules[] = {
+  { "E",   offsetof(adem_material, E),   RANGE_POSITIVE, "Young's modulus (Pa)" },
+  { "nu",  offsetof(adem_material, nu),  RANGE_POISSON,  "the Poisson ratio" },
+  { "rho", offsetof(adem_material, rho), RANGE_POSITIVE, "the density (kg/m^3)" },
+};
+
+static const scalar_rule model_rules[] = {
+  { "w",          offsetof(adem_model, w),          RANGE_NONNEGATIVE,
+    "the work of adhesion (J/m^2)" },
+  { "mu_f",       offsetof(adem_model, mu_f),       RANGE_NONNEGATIVE,
+    "the sliding friction coefficient" },
+  { "theta_crit", offsetof(adem_model, theta_crit), RANGE_UNIT_OPEN,
+    "the critical rolling angle (rad)" },
+  { "alpha_n",    offsetof(adem_model, alpha_n),    RANGE_NONNEGATIVE,
+    "the normal damping coefficient" },
+};
+
+adem_status adem_material_validate(const adem_material *material,
+                                   const char *name, adem_error *err)
+{
+  if (material == NULL)
+    return adem_error_set(err, ADEM_EINVAL, "material is NULL");
+  return check_rules(material, material_rules,
+                     sizeof material_rules / sizeof material_rules[0],
+                     name ? name : "material", err);
+}
+
+adem_status adem_model_validate(const adem_model *model, const char *name,
+                                adem_error *err)
+{
+  adem_status status;
+  if (model == NULL)
+    return adem_error_set(err, ADEM_EINVAL, "model is NULL");
+  if (name == NULL)
+    name = "model";
+  status = check_rules(model, model_rules,
+                       sizeof model_rules / sizeof model_rules[0], name, err);
+  if (status)
+    return status;
+  if (model->break_rule != ADEM_BREAK_DISPLACEMENT &&
+      model->break_rule != ADEM_BREAK_LOAD)
+    return adem_error_set(err, ADEM_EINVAL,
+                          "%s.break_rule = %d is not a rule: it must be "
+                          "ADEM_BREAK_DISPLACEMENT (0) or ADEM_BREAK_LOAD (1)",
+                          name, (int)model->break_rule);
+  return ADEM_OK;
+}
+
+adem_status adem_model_alpha_from_restitution(double e_n, double *alpha_n,
+                                              adem_error *err)
+{
+  /* Marshall (2009), coefficients of e^0 ... e^6. */
+  static const double c[7] = { 1.2728, -4.2783, 11.087, -22.348,
+                               27.467, -18.022, 4.8218 };
+  if (!(e_n > 0 && e_n <= 1))
+    return adem_error_set(err, ADEM_EINVAL,
+                          "e_n = %g is out of range: the restitution "
+                          "coefficient must be in (0, 1]", e_n);
+  *alpha_n = gsl_poly_eval(c, 7, e_n);
+  return adem_error_clear(err);
+}

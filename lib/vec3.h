@@ -1,0 +1,63 @@
+/*
+ * vec3.h -- the few 3-vector operations the contact laws need; not installed.
+ *
+ * Plain arrays double[3], static inline so that the compiler keeps the
+ * contact loop free of calls.
+ */
+#ifndef ADEM_VEC3_H
+#define ADEM_VEC3_H
+
+#include <math.h>
+
+static inline double vec3_dot(const double a[3], const double b[3])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static inline double vec3_norm(const double a[3])
+{
+  return sqrt(vec3_dot(a, a));
+}
+
+/* out = a x b; out may alias neither a nor b. */
+static inline void vec3_cross(const double a[3], const double b[3], double out[3])
+{
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+static inline void vec3_scale(double a[3], double s)
+{
+  a[0] *= s;
+  a[1] *= s;
+  a[2] *= s;
+}
+
+/* y += s x */
+static inline void vec3_axpy(double s, const double x[3], double y[3])
+{
+  y[0] += s * x[0];
+  y[1] += s * x[1];
+  y[2] += s * x[2];
+}
+
+/*
+ * Rotates a stored tangential history vector v into the tangent plane of
+ * the current normal n, keeping its length (physics.md 3): remove the
+ * normal component, then rescale to the old length.  A vector parallel to
+ * n has no tangential direction to keep and becomes zero.
+ */
+static inline void vec3_to_tangent_plane(double v[3], const double n[3])
+{
+  double len_old = vec3_norm(v);
+  double len_new;
+  vec3_axpy(-vec3_dot(v, n), n, v);
+  len_new = vec3_norm(v);
+  if (len_new > 0)
+    vec3_scale(v, len_old / len_new);
+  else
+    v[0] = v[1] = v[2] = 0;
+}
+
+#endif /* ADEM_VEC3_H */

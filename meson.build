@@ -1,0 +1,29 @@
+# adem: adhesive discrete-element simulation (JKR contact mechanics).
+#
+# The library libadem is built shared and static from lib/; its public
+# headers install as <adem/...>; a pkg-config file adem.pc is installed;
+# and the project works as a Meson subproject through the dependency
+# 'adem' (see README.md, "Using adem from another code").
+project('adem', 'c',
+  version : '0.1.0',
+  license : 'MIT',
+  meson_version : '>= 0.60',
+  default_options : [
+    'c_std=c99',
+    'warning_level=3',        # -Wall -Wextra -pedantic
+    'buildtype=debugoptimized',
+    'default_library=both',
+  ])
+
+cc = meson.get_compiler('c')
+
+m_dep    = cc.find_library('m', required : false)
+gsl_dep  = dependency('gsl', version : '>= 2.5')
+hdf5_dep = dependency('hdf5', language : 'c')
+omp_dep  = dependency('openmp', required : get_option('openmp'))
+
+subdir('lib')
+subdir('tools')
+if get_option('tests')
+  subdir('tests')
+endif
