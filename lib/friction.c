@@ -37,6 +37,32 @@
 #define M_PI 3.14159265358979323846
 #endif
 
+/*
+ * Energy lost in one slipping step of a spring of stiffness k whose
+ * history went old -> trial (stretched as if sticking) -> reset (cut back
+ * to the limit), each a vector of length dim.
+ *
+ * Velocity Verlet applies a force for half a step at its old and half at
+ * its new value, so the spring's work over the displacement trial - old is
+ * -k (old + reset)/2 . (trial - old).  What that work does not store as
+ * the spring's energy change k (|reset|^2 - |old|^2)/2 is dissipated:
+ *
+ *     E_slip = (k/2) (old + reset) . (trial - reset)  >= 0,
+ *
+ * which is F_crit times the slip distance in steady sliding, and 0 when
+ * nothing slips (reset = trial).  rolling.c uses the same expression.
+ */
+double adem_friction_slip_loss(double k, const double *old,
+                               const double *reset, const double *trial,
+                               int dim)
+{
+  double sum = 0;
+  int c;
+  for (c = 0; c < dim; c++)
+    sum += (old[c] + reset[c]) * (trial[c] - reset[c]);
+  return 0.5 * k * sum;
+}
+
 double adem_friction_limit(const adem_pair *pair, double mu_f, double F_ne)
 {
   return mu_f * fabs(F_ne + 2.0 * pair->F_c);   /* S9 */
@@ -50,7 +76,7 @@ void adem_friction_slide(const adem_pair *pair, double mu_f,
   const double *n = geom->n;
   const double eta = normal->eta_n;            /* eta_t = eta_N */
   const double k_t = 8.0 * pair->G_eff * normal->a;
-  double v_s[3], F[3], F_len;
+  double v_s[3], F[3], F_len, old[3];
   int c;
 
   /* v_s = v_rel - (v_rel . n) n */
@@ -60,6 +86,8 @@ void adem_friction_slide(const adem_pair *pair, double mu_f,
 
   /* Rotate the spring into today's tangent plane, then stretch it. */
   vec3_to_tangent_plane(delta_t, n);
+  for (c = 0; c < 3; c++)
+    old[c] = delta_t[c];
   vec3_axpy(dt, v_s, delta_t);
 
   /* Trial force, as if the contact sticks. */
@@ -72,15 +100,17 @@ void adem_friction_slide(const adem_pair *pair, double mu_f,
   out->slipped = 0;
   out->E_slip = 0;
   if (F_len > out->F_crit) {
-    double E_before = 0.5 * k_t * vec3_dot(delta_t, delta_t);
+    double trial[3];
+    for (c = 0; c < 3; c++)
+      trial[c] = delta_t[c];
     vec3_scale(F, out->F_crit / F_len);
-    /* The spring that gives exactly the capped force: F = -k_t delta_t - eta v_s. */
+    /* The spring that gives exactly the capped force: F = -k_t delta_t - eta v_s.
+       The dashpot part of the force is therefore -eta v_s whether or not
+       the contact slips; only the spring is cut. */
     for (c = 0; c < 3; c++)
       delta_t[c] = k_t > 0 ? -(F[c] + eta * v_s[c]) / k_t : 0;
     out->slipped = 1;
-    out->E_slip = E_before - 0.5 * k_t * vec3_dot(delta_t, delta_t);
-    if (out->E_slip < 0)
-      out->E_slip = 0;   /* the dashpot part can make the reset lengthen the spring */
+    out->E_slip = adem_friction_slip_loss(k_t, old, delta_t, trial, 3);
   }
   out->E_spring = 0.5 * k_t * vec3_dot(delta_t, delta_t);
 
@@ -105,9 +135,10 @@ void adem_friction_twist(const adem_pair *pair, double mu_f,
   const double k_Q = 0.5 * k_t * a * a;
   const double eta_Q = 0.5 * normal->eta_n * a * a;
   const double omega_T = vec3_dot(geom->omega_rel, geom->n);
-  double M;
+  double M, phi_old;
   int c;
 
+  phi_old = *phi_t;
   *phi_t += omega_T * dt;
   M = -k_Q * *phi_t - eta_Q * omega_T;
 
@@ -117,11 +148,11 @@ void adem_friction_twist(const adem_pair *pair, double mu_f,
   out->slipped = 0;
   out->E_slip = 0;
   if (fabs(M) > out->M_crit) {
-    double E_before = 0.5 * k_Q * *phi_t * *phi_t;
+    double phi_trial = *phi_t;
     M = M > 0 ? out->M_crit : -out->M_crit;
     *phi_t = k_Q > 0 ? -(M + eta_Q * omega_T) / k_Q : 0;
     out->slipped = 1;
-    out->E_slip = fmax(0.0, E_before - 0.5 * k_Q * *phi_t * *phi_t);
+    out->E_slip = adem_friction_slip_loss(k_Q, &phi_old, phi_t, &phi_trial, 1);
   }
   out->E_spring = 0.5 * k_Q * *phi_t * *phi_t;
   out->M = M;

@@ -2,17 +2,20 @@ subdir('adem')
 
 adem_headers = files(
   'adem/adem.h', 'adem/error.h', 'adem/params.h', 'adem/jkr.h',
-  'adem/friction.h', 'adem/rolling.h', 'adem/contact.h')
+  'adem/cells.h',
+  'adem/friction.h', 'adem/rolling.h', 'adem/contact.h', 'adem/world.h',
+  'adem/integrate.h')
 
 adem_sources = files(
   'error.c', 'params.c', 'jkr.c', 'friction.c', 'rolling.c', 'contact.c',
+  'cells.c', 'world.c', 'integrate.c',
   'version.c')
 
 adem_inc = include_directories('.')
 
 libadem = library('adem', adem_sources,
   include_directories : adem_inc,
-  dependencies : [m_dep, gsl_dep],
+  dependencies : [m_dep, gsl_dep, omp_dep],
   version : meson.project_version(),
   install : true)
 

@@ -20,6 +20,7 @@
 #include <math.h>
 
 #include "adem/contact.h"
+#include "adem/friction.h"
 #include "adem/rolling.h"
 #include "vec3.h"
 
@@ -41,22 +42,30 @@ void adem_rolling_resist(const adem_pair *pair, double theta_crit,
   const double R = pair->R;
   const double xi_crit = theta_crit * R;
   const double k_r = adem_rolling_stiffness(pair, normal->a);
-  double v_L[3], xi_len;
+  double v_L[3], old[3], xi_len;
+  int c;
 
   /* S6: v_L = -R (Omega_i - Omega_j) x n */
   vec3_cross(geom->omega_rel, n, v_L);
   vec3_scale(v_L, -R);
 
   vec3_to_tangent_plane(xi, n);
+  for (c = 0; c < 3; c++)
+    old[c] = xi[c];
   vec3_axpy(dt, v_L, xi);
 
   out->slipped = 0;
   out->E_slip = 0;
   xi_len = vec3_norm(xi);
   if (xi_len > xi_crit) {
-    out->E_slip = k_r * (xi_len * xi_len - xi_crit * xi_crit) / (2.0 * R);
+    double trial[3];
+    for (c = 0; c < 3; c++)
+      trial[c] = xi[c];
     vec3_scale(xi, xi_crit / xi_len);
     out->slipped = 1;
+    /* The rolling spring's stiffness per unit of xi is k_r / R (its energy
+       is k_r |xi|^2 / (2R)), so the loss has the form of the sliding one. */
+    out->E_slip = adem_friction_slip_loss(k_r / R, old, xi, trial, 3);
   }
   out->k_r = k_r;
   out->xi_crit = xi_crit;

@@ -8,6 +8,8 @@ unit_suites = [
   'friction',
   'rolling',
   'contact',
+  'cells',
+  'integrate',
 ]
 
 foreach name : unit_suites
@@ -15,3 +17,13 @@ foreach name : unit_suites
     dependencies : [adem_dep, check_dep, gsl_dep, m_dep])
   test(name, exe, suite : 'unit', timeout : 120)
 endforeach
+
+# adem-table (tools/adem-table.c): its command line, exit statuses and
+# files; the HDF5 file is read back by read_table_h5.c, which uses HDF5
+# and GSL only, not libadem.
+read_table_h5_exe = executable('read_table_h5', 'read_table_h5.c',
+  dependencies : [hdf5_dep, gsl_dep, m_dep])
+bash = find_program('bash')
+test('adem-table', bash,
+  args : [files('test_adem_table.sh'), adem_table_exe, read_table_h5_exe],
+  suite : 'unit', timeout : 120)

@@ -127,6 +127,10 @@ START_TEST(test_slide_slips_at_limit)
       ck_assert_rel(norm(out.F), limit, 1e-14);
       ck_assert_rel(dot(out.F, f.t1), -limit, 1e-14);
       ck_assert(out.E_slip >= 0);
+      /* once the spring rides at the limit, slip loss + dashpot loss is
+         Coulomb's F_crit v dt */
+      if (k > first_slip)
+        ck_assert_rel(out.E_slip + f.normal.eta_n * v * v * dt, limit * v * dt, 1e-9);
     } else {
       ck_assert(norm(out.F) <= limit);
     }

@@ -142,16 +142,41 @@ END_TEST
 
 START_TEST(test_cap_energy)
 {
-  /* One big step past the cap: the removed energy is the drop of k_r xi^2/(2R). */
+  /* One big step past the cap from a relaxed spring: xi goes 0 -> trial
+     (length L) -> xi_crit along it, and the loss is
+     (k_r / 2R) (0 + xi_crit) (L - xi_crit) (adem_friction_slip_loss). */
   fixture f = make_fixture(0.030, 0.3);
-  double xi[3] = { 0, 0, 0 }, dt = 1e-6, omega = 1e5, len;
+  double xi[3] = { 0, 0, 0 }, dt = 1e-6, omega = 1e5, L, xi_crit;
   adem_roll out;
   f.geom.omega_rel[0] = omega;
   adem_rolling_resist(&f.pair, 0.01, &f.normal, &f.geom, dt, xi, &out);
   ck_assert_int_eq(out.slipped, 1);
-  ck_assert_rel(norm(xi), 0.01 * f.pair.R, 1e-14);
-  len = f.pair.R * omega * dt * norm((double[3]){ 0, f.geom.n[2], -f.geom.n[1] });
-  ck_assert_rel(out.E_slip + out.E_spring, out.k_r * len * len / (2 * f.pair.R), 1e-12);
+  xi_crit = 0.01 * f.pair.R;
+  ck_assert_rel(norm(xi), xi_crit, 1e-14);
+  L = f.pair.R * omega * dt * norm((double[3]){ 0, f.geom.n[2], -f.geom.n[1] });
+  ck_assert_rel(out.E_slip, out.k_r / (2 * f.pair.R) * xi_crit * (L - xi_crit), 1e-12);
+  ck_assert_rel(out.E_spring, out.k_r * xi_crit * xi_crit / (2 * f.pair.R), 1e-12);
+}
+END_TEST
+
+START_TEST(test_steady_rolling_loss)
+{
+  /* Rolling at the cap, the loss per step is the plateau torque times the
+     rotation: k_r xi_crit |Omega_rel| dt (tangential spin). */
+  fixture f = make_fixture(0.030, 1.1);
+  double xi[3] = { 0, 0, 0 }, dt = 1e-9, along, spin[3] = { 0.2, -0.7, 0.4 };
+  adem_roll out;
+  int k, c;
+  along = dot(spin, f.geom.n);
+  for (c = 0; c < 3; c++)
+    spin[c] -= along * f.geom.n[c];
+  normalize(spin);
+  for (c = 0; c < 3; c++)
+    f.geom.omega_rel[c] = 4.1e5 * spin[c];
+  for (k = 0; k < 300; k++)
+    adem_rolling_resist(&f.pair, 0.01, &f.normal, &f.geom, dt, xi, &out);
+  ck_assert_int_eq(out.slipped, 1);
+  ck_assert_rel(out.E_slip, out.k_r * out.xi_crit * 4.1e5 * dt, 1e-9);
 }
 END_TEST
 
@@ -165,6 +190,7 @@ static Suite *rolling_suite(void)
   tcase_add_test(tc, test_twist_does_not_roll);
   tcase_add_test(tc, test_no_adhesion_no_resistance);
   tcase_add_test(tc, test_cap_energy);
+  tcase_add_test(tc, test_steady_rolling_loss);
   suite_add_tcase(s, tc);
   return s;
 }

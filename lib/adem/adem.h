@@ -7,6 +7,9 @@
  *   friction.h  sliding and twisting resistance
  *   rolling.h   rolling resistance
  *   contact.h   contact geometry and history; all laws on one contact
+ *   cells.h     neighbour search: linked cells and a Verlet pair list
+ *   world.h     particles, wall, box, contacts and diagnostics
+ *   integrate.h velocity-Verlet time stepping and the time-step rule
  *   version.h   ADEM_VERSION and adem_version()
  */
 #ifndef ADEM_ADEM_H
@@ -19,5 +22,8 @@
 #include "adem/friction.h"
 #include "adem/rolling.h"
 #include "adem/contact.h"
+#include "adem/cells.h"
+#include "adem/world.h"
+#include "adem/integrate.h"
 
 #endif /* ADEM_ADEM_H */

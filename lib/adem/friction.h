@@ -53,8 +53,21 @@ typedef struct adem_slide {
   double k_t;       /* spring stiffness 8 G* a, N/m */
   int slipped;      /* 1 if the limit was reached this step */
   double E_spring;  /* energy in the spring after the step, k_t |delta_t|^2 / 2, J */
-  double E_slip;    /* energy the slip reset removed from the spring, J (>= 0) */
+  double E_slip;    /* energy dissipated by slipping this step, J (>= 0; see
+                       adem_friction_slip_loss()) */
 } adem_slide;
+
+/*
+ * The energy (J) one slipping step dissipates in a spring of stiffness k
+ * whose history (a vector of dim components) went old -> trial -> reset:
+ * (k/2) (old + reset) . (trial - reset), the part of velocity Verlet's
+ * (trapezoidal) spring work that the spring did not store.  0 when
+ * reset = trial.  Used by the sliding, twisting and rolling laws for
+ * their E_slip.
+ */
+double adem_friction_slip_loss(double k, const double *old,
+                               const double *reset, const double *trial,
+                               int dim);
 
 /* The adhesion-modified friction limit F_crit = mu_f |F_ne + 2 F_C| (S9), N. */
 double adem_friction_limit(const adem_pair *pair, double mu_f, double F_ne);
@@ -77,7 +90,7 @@ typedef struct adem_twist {
   double k_Q;       /* torsional stiffness k_t a^2 / 2, N m/rad */
   int slipped;      /* 1 if the limit was reached this step */
   double E_spring;  /* k_Q phi_t^2 / 2 after the step, J */
-  double E_slip;    /* energy the slip reset removed, J (>= 0) */
+  double E_slip;    /* energy dissipated by slipping this step, J (>= 0) */
 } adem_twist;
 
 /* One step of the twisting law; phi_t (rad) is read and updated. */

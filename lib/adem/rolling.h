@@ -44,7 +44,8 @@ typedef struct adem_roll {
   double xi_crit;   /* theta_crit R, m */
   int slipped;      /* 1 if |xi| reached xi_crit this step (irreversible rolling) */
   double E_spring;  /* k_r |xi|^2 / (2 R) after the step, J */
-  double E_slip;    /* energy the cap removed, J (>= 0) */
+  double E_slip;    /* energy dissipated by irreversible rolling this step, J
+                       (>= 0; adem_friction_slip_loss() with k_r / R) */
 } adem_roll;
 
 /* k_r = 4 F_C (a/a0)^(3/2), N (S8); 0 when w = 0. */

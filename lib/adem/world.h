@@ -1,0 +1,196 @@
+/*
+ * adem/world.h -- a world of adhesive spheres that another C code can
+ * drive: particles, the substrate wall, the periodic box, gravity, their
+ * contacts with their histories, and diagnostics.
+ *
+ * The time stepping itself (velocity Verlet, the time-step rule) is the
+ * module integrate (adem/integrate.h); this header holds the object it
+ * steps.  Typical use:
+ *
+ *     adem_world_def def = adem_world_def_default();   // physics.md 11
+ *     def.L_x = def.L_y = 20e-6;
+ *     adem_world *w = adem_world_alloc(&def, &err);
+ *     adem_world_add(w, x, v, omega, 1e-6, &err);      // any time, also mid-run
+ *     adem_integrate_run(w, 1000, &err);               // 1000 steps
+ *     adem_world_view view = adem_world_get_view(w);   // positions etc.
+ *     adem_world_free(w);
+ *
+ * Geometry: the box is periodic in x (period L_x) and y (period L_y); the
+ * substrate, if enabled, is the plane z = z_wall with the open half-space
+ * above it; gravity acts along -z.  Positions are kept wrapped into
+ * [0, L_x) x [0, L_y).
+ *
+ * Storage is structure of arrays (STYLE.md 10): x, v, omega, force and
+ * torque are each three arrays of n doubles.  Views returned by
+ * adem_world_get_view() and adem_world_get_contacts() are valid until the
+ * next call that changes the world (step, add, set).
+ *
+ * Threads: with OpenMP the force evaluation runs in parallel, and its
+ * results are bitwise identical for every number of threads: each contact
+ * writes only its own record, and each particle sums its contacts in a
+ * fixed order (there are no order-dependent atomic sums).
+ */
+#ifndef ADEM_WORLD_H
+#define ADEM_WORLD_H
+
+#include <stddef.h>
+
+#include "adem/contact.h"
+#include "adem/error.h"
+#include "adem/params.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* How a world is made.  Fill with adem_world_def_default(). */
+typedef struct adem_world_def {
+  double L_x, L_y;          /* periods of the box, m, > 0. Default 20e-6 each
+                               (Table S1: L = 20 r_p, r_p = 1 um) */
+  int wall;                 /* 1: a substrate wall at z = z_wall. Default 1 */
+  double z_wall;            /* height of the wall, m. Default 0 */
+  double gravity;           /* g along -z, m/s^2, >= 0. Default 9.81 (Table S1) */
+  adem_material material;   /* of every particle. Default adem_material_default() */
+  adem_material wall_material; /* of the wall. Default: the particles' (physics.md 6) */
+  adem_model model;         /* sphere-sphere and sphere-wall interaction.
+                               Default adem_model_default() */
+  double r_min, r_max;      /* the smallest and largest radius that will be
+                               added, m; they size the neighbour search and
+                               the time step. Default 1e-6 both (Table S1) */
+  double U0;                /* the impact speed the time step must resolve
+                               (the Hertz time of physics.md 7), m/s, > 0.
+                               Default 0.5 (Table S2) */
+  double dt;                /* time step, s; 0 chooses the default rule of
+                               physics.md 7 (adem_integrate_dt_default()).
+                               Default 0 */
+  double skin;              /* Verlet skin of the pair list, m, > 0; 0 means
+                               0.1 r_max [decided here]. Default 0 */
+  int threads;              /* OpenMP threads for this world; 0 = OpenMP's
+                               default. Results do not depend on it. Default 0 */
+} adem_world_def;
+
+adem_world_def adem_world_def_default(void);
+
+/*
+ * Checks every field (materials and model included) and that the time
+ * step, default or given, resolves a contact (adem_integrate_dt_check()).
+ * ADEM_EINVAL with a message naming the field, its value and the range.
+ */
+adem_status adem_world_def_validate(const adem_world_def *def, adem_error *err);
+
+typedef struct adem_world adem_world;
+
+/* Allocates a world with no particles.  NULL on bad def or no memory. */
+adem_world *adem_world_alloc(const adem_world_def *def, adem_error *err);
+
+/* Frees the world; NULL is a no-op. */
+void adem_world_free(adem_world *world);
+
+/* The definition the world was made with, dt resolved (never 0). */
+const adem_world_def *adem_world_get_def(const adem_world *world);
+
+/*
+ * Adds a sphere of radius r (m, in [r_min, r_max]) at x (m), with velocity
+ * v (m/s) and angular velocity omega (rad/s); omega may be NULL (no spin).
+ * Its index is the number of particles before the call.  x[0], x[1] are
+ * wrapped into the box; x[2] must not be below the wall.  The new particle
+ * starts with no contacts; if it overlaps another, they snap into contact
+ * at the next step.  ADEM_EINVAL (non-finite values, r out of range, below
+ * the wall) or ADEM_ENOMEM.
+ */
+adem_status adem_world_add(adem_world *world, const double x[3],
+                           const double v[3], const double omega[3], double r,
+                           adem_error *err);
+
+/*
+ * Moves particle i to x with velocity v and angular velocity omega (may
+ * be NULL), as if it were a new particle: all its contacts are dropped
+ * (their stored energy is counted as removed, not dissipated).  Used by the
+ * deposition to re-release a particle.  ADEM_EINVAL for a bad index/value.
+ */
+adem_status adem_world_set_particle(adem_world *world, size_t i,
+                                    const double x[3], const double v[3],
+                                    const double omega[3], adem_error *err);
+
+/* Read-only views of the particle arrays (valid until the world changes). */
+typedef struct adem_world_view {
+  size_t n;                 /* number of particles */
+  const double *x[3];       /* centres, m (x, y wrapped into the box) */
+  const double *v[3];       /* velocities, m/s */
+  const double *omega[3];   /* angular velocities, rad/s */
+  const double *force[3];   /* total force at the last evaluation, N */
+  const double *torque[3];  /* total torque at the last evaluation, N m */
+  const double *r;          /* radii, m */
+  const double *m;          /* masses, kg */
+} adem_world_view;
+
+adem_world_view adem_world_get_view(const adem_world *world);
+
+/* Simulated time (s), steps taken, and the time step (s). */
+double adem_world_time(const adem_world *world);
+size_t adem_world_steps(const adem_world *world);
+double adem_world_dt(const adem_world *world);
+
+/* The j of a contact with the wall. */
+#define ADEM_WORLD_WALL ((size_t)-1)
+
+/* One contact that is in contact (JKR state 1). */
+typedef struct adem_world_contact {
+  size_t i, j;              /* particles, i < j; j = ADEM_WORLD_WALL for the wall */
+  double delta;             /* overlap at the last evaluation, m (< 0: a neck in tension) */
+  double F_n;               /* normal force (elastic + damping), N, > 0 repulsive */
+  adem_contact_history history;
+} adem_world_contact;
+
+/*
+ * Copies the contacts that are in contact into *out (at most max of them;
+ * pass max = 0 to count) and returns how many there are.  Sorted: pairs
+ * by (i, j), then wall contacts by i.
+ */
+size_t adem_world_get_contacts(const adem_world *world, adem_world_contact *out,
+                               size_t max);
+
+/* Counts of contacts in contact, and events since the world was made. */
+typedef struct adem_world_stats {
+  size_t contacts;          /* particle-particle contacts in contact */
+  size_t wall_contacts;     /* particle-wall contacts in contact */
+  size_t made;              /* contacts made (snap-ins) */
+  size_t broken;            /* contacts broken */
+  size_t slips;             /* contact-steps at a sliding, rolling or twisting limit */
+  size_t rebuilds;          /* pair-list rebuilds */
+  size_t pairs;             /* entries of the current pair list */
+} adem_world_stats;
+
+adem_world_stats adem_world_get_stats(const adem_world *world);
+
+/*
+ * Energy bookkeeping (J).  kinetic + potential + elastic + dissipated +
+ * removed is conserved by the equations of motion; its drift measures the
+ * integration error.  Dissipation is integrated with the half-step
+ * velocities of velocity Verlet, so it is exact to O(dt).
+ */
+typedef struct adem_world_energy {
+  double kinetic_trans;     /* sum m v^2 / 2 */
+  double kinetic_rot;       /* sum I omega^2 / 2, I = (2/5) m r^2 */
+  double potential;         /* gravity, sum m g (z - z_wall) */
+  double elastic_normal;    /* JKR energy stored in contacts (adem_jkr_energy) */
+  double elastic_tangential;/* sliding, rolling and twisting springs */
+  double dissipated_damping;   /* normal, tangential and twisting dashpots */
+  double dissipated_sliding;   /* sliding slip */
+  double dissipated_rolling;   /* irreversible rolling */
+  double dissipated_twisting;  /* twisting slip */
+  double dissipated_make_break;/* energy left in a contact when it breaks */
+  double removed;           /* stored energy of contacts dropped by set_particle */
+  double total;             /* the sum of all of the above */
+} adem_world_energy;
+
+adem_world_energy adem_world_get_energy(const adem_world *world);
+
+/* Total linear momentum sum m v (kg m/s). */
+void adem_world_momentum(const adem_world *world, double p[3]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* ADEM_WORLD_H */

@@ -1,0 +1,376 @@
+/*
+ * integrate.c -- forces and velocity-Verlet time stepping of a world.
+ *
+ * physics.md 7 (SI S1); the scheme and why the contact histories use the
+ * half-step velocities are in adem/integrate.h.  One step:
+ *
+ *   1. kick    v += F dt/(2m),  Omega += T dt/(2I)        (parallel over particles)
+ *   2. drift   x += v dt, x and y wrapped into the box     (parallel over particles)
+ *   3. rebuild the pair list if some particle moved > skin/2   (serial, O(N))
+ *   4. forces  every pair slot evaluates its contact        (parallel over slots)
+ *   5. gather  each particle sums its slots in slot order,
+ *              adds its wall contact and gravity            (parallel over particles)
+ *   6. kick    v += F dt/(2m),  Omega += T dt/(2I)
+ *
+ * Steps 4 and 5 are what makes the result independent of the number of
+ * threads: in 4 every slot writes only itself; in 5 every particle writes
+ * only itself and adds its contributions in a fixed order.  Event counts
+ * are integer reductions, which are exact in any order.
+ *
+ * Dissipation bookkeeping (adem_world_energy): per slot, the dashpots'
+ * power (F_nd v_n + eta_t v_s^2 + eta_Q Omega_T^2) times dt, the slip
+ * losses of the springs (adem_friction_slip_loss()), and the make-break
+ * loss: when a contact breaks, whatever it still stored, and when it snaps
+ * in at delta > 0, the attraction over [0, delta] it never exerted.
+ */
+#include <math.h>
+#include <string.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "adem/integrate.h"
+#include "internal.h"
+#include "world_impl.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/* ---------------------------------------------------------------- */
+/* The time step                                                    */
+/* ---------------------------------------------------------------- */
+
+/* T_osc and t_H of one pair (integrate.h); T_osc is infinite without adhesion. */
+static double pair_contact_time(const adem_pair *p, double U0)
+{
+  double t_H = 2.87 * pow(p->m_eff * p->m_eff / (p->R * p->E_eff * p->E_eff * U0), 0.2);
+  double T = t_H;
+  if (p->w > 0) {
+    double k_N = adem_jkr_stiffness(p, p->a0);
+    T = fmin(T, 2.0 * M_PI * sqrt(p->m_eff / k_N));
+  }
+  return T;
+}
+
+adem_status adem_integrate_contact_time(const adem_world_def *def, double *T,
+                                        double *dt_default, adem_error *err)
+{
+  adem_world_def d = *def;
+  adem_pair pp, pw;
+  adem_status status;
+  double t;
+  d.dt = 0;   /* not read here */
+  if ((status = adem_world_def_validate(&d, err)))
+    return status;
+  adem_jkr_pair(d.r_min, &d.material, d.r_min, &d.material, d.model.w, &pp, NULL);
+  t = pair_contact_time(&pp, d.U0);
+  if (d.wall) {
+    adem_jkr_pair_wall(d.r_min, &d.material, &d.wall_material, d.model.w, &pw, NULL);
+    t = fmin(t, pair_contact_time(&pw, d.U0));
+  }
+  if (T != NULL)
+    *T = t;
+  if (dt_default != NULL)
+    *dt_default = t / ADEM_INTEGRATE_STEPS_PER_CONTACT;
+  return adem_error_clear(err);
+}
+
+adem_status adem_integrate_dt_check(const adem_world_def *def, double dt,
+                                    adem_error *err)
+{
+  double T, limit;
+  adem_status status = adem_integrate_contact_time(def, &T, NULL, err);
+  if (status)
+    return status;
+  limit = T / ADEM_INTEGRATE_MIN_STEPS_PER_CONTACT;
+  if (!(dt > 0 && dt <= limit))
+    return adem_error_set(err, ADEM_EINVAL, "dt = %g s cannot resolve a contact: "
+                          "the contact time is T = %g s and dt must be in "
+                          "(0, T/%d] = (0, %g] s (default T/%d = %g s)", dt, T,
+                          ADEM_INTEGRATE_MIN_STEPS_PER_CONTACT, limit,
+                          ADEM_INTEGRATE_STEPS_PER_CONTACT,
+                          T / ADEM_INTEGRATE_STEPS_PER_CONTACT);
+  return adem_error_clear(err);
+}
+
+/* ---------------------------------------------------------------- */
+/* One contact                                                      */
+/* ---------------------------------------------------------------- */
+
+/* Event counts of one evaluation pass (integer: exact in any order). */
+typedef struct {
+  size_t made, broken, slips;
+} events;
+
+/*
+ * Evaluates slot s for geometry g, updating its history, forces and
+ * dissipation.  Returns the events it produced in *ev.
+ */
+static void eval_slot(const adem_world *w, world_slot *s,
+                      const adem_contact_geom *g, double dt, events *ev)
+{
+  adem_contact_force out;
+  int was = s->h.in_contact;
+  double delta_before = s->delta, E_springs_before = s->E_springs;
+
+  adem_contact_eval(w->table, &s->pair, &w->def.model, g, dt, &s->h, &out);
+  s->delta = g->delta;
+  s->F_n = out.normal.F_n;
+  memcpy(s->F_i, out.F_i, sizeof s->F_i);
+  memcpy(s->T_i, out.T_i, sizeof s->T_i);
+  memcpy(s->T_j, out.T_j, sizeof s->T_j);
+
+  if (s->h.in_contact) {
+    double v_n = g->v_rel[0] * g->n[0] + g->v_rel[1] * g->n[1] + g->v_rel[2] * g->n[2];
+    double v_s2 = g->v_rel[0] * g->v_rel[0] + g->v_rel[1] * g->v_rel[1] +
+                  g->v_rel[2] * g->v_rel[2] - v_n * v_n;
+    double omega_T = g->omega_rel[0] * g->n[0] + g->omega_rel[1] * g->n[1] +
+                     g->omega_rel[2] * g->n[2];
+    /* The dashpots' parts of the forces are -eta v whether or not the
+       springs slip (the slip resets keep them), so their power is: */
+    double a = out.normal.a;
+    double power = out.normal.F_nd * v_n + out.normal.eta_n * v_s2 +
+                   0.5 * out.normal.eta_n * a * a * omega_T * omega_T;
+    s->diss[DISS_DAMPING] += power * dt;
+    s->diss[DISS_SLIDING] += out.slide.E_slip;
+    s->diss[DISS_ROLLING] += out.roll.E_slip;
+    s->diss[DISS_TWISTING] += out.twist.E_slip;
+    s->E_springs = out.slide.E_spring + out.roll.E_spring + out.twist.E_spring;
+    if (!was) {
+      /* A discrete step snaps in at some delta >= 0, not at 0 exactly: the
+         attraction over [0, delta] was never felt.  That shortfall is part
+         of the make-break loss of the discrete model (U(delta) <= 0). */
+      s->diss[DISS_MAKE_BREAK] -= adem_jkr_energy(&s->pair, g->delta, 1);
+      ev->made++;
+    }
+    ev->slips += (size_t)(out.slide.slipped | out.roll.slipped | out.twist.slipped);
+  } else {
+    if (was) {
+      /* What the neck held when it last existed is lost with it. */
+      s->diss[DISS_MAKE_BREAK] += adem_jkr_energy(&s->pair, delta_before, 1) +
+                                  E_springs_before;
+      ev->broken++;
+    }
+    s->E_springs = 0;
+  }
+}
+
+/* ---------------------------------------------------------------- */
+/* Forces                                                           */
+/* ---------------------------------------------------------------- */
+
+static int n_threads(const adem_world *w)
+{
+#ifdef _OPENMP
+  return w->def.threads > 0 ? w->def.threads : omp_get_max_threads();
+#else
+  (void)w;
+  return 1;
+#endif
+}
+
+/* Step 4: every pair slot.  dt = 0 evaluates without advancing histories. */
+static void eval_pairs(adem_world *w, double dt, events *total)
+{
+  size_t made = 0, broken = 0, slips = 0;
+  long k, n_slots = (long)w->n_slots;
+  const double L_x = w->def.L_x, L_y = w->def.L_y;
+  (void)L_x;
+  (void)L_y;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
+    reduction(+ : made, broken, slips)
+#endif
+  for (k = 0; k < n_slots; k++) {
+    world_slot *s = &w->slots[k];
+    size_t i = s->i, j = s->j;
+    double d[3], dist2, reach, x_j[3], v_j[3], w_j[3], x_i[3], v_i[3], w_i[3];
+    adem_contact_geom g;
+    events ev = { 0, 0, 0 };
+    int c;
+
+    d[0] = w->x[0][j] - w->x[0][i];
+    d[1] = w->x[1][j] - w->x[1][i];
+    d[2] = w->x[2][j] - w->x[2][i];
+    adem_cells_min_image(w->cells, d);
+    dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    /* Quick exit for the common case: apart and not bonded. */
+    reach = w->r[i] + w->r[j];
+    if (!s->h.in_contact && dist2 > reach * reach) {
+      memset(s->F_i, 0, sizeof s->F_i);
+      memset(s->T_i, 0, sizeof s->T_i);
+      memset(s->T_j, 0, sizeof s->T_j);
+      s->delta = reach - sqrt(dist2);
+      s->F_n = 0;
+      continue;
+    }
+    for (c = 0; c < 3; c++) {
+      x_i[c] = w->x[c][i];
+      v_i[c] = w->v[c][i];
+      w_i[c] = w->omega[c][i];
+      x_j[c] = x_i[c] + d[c];   /* the image of j nearest to i */
+      v_j[c] = w->v[c][j];
+      w_j[c] = w->omega[c][j];
+    }
+    if (adem_contact_geom_pair(x_i, v_i, w_i, w->r[i], x_j, v_j, w_j, w->r[j], &g))
+      continue;   /* coincident centres: no normal; the instability check reports it */
+    eval_slot(w, s, &g, dt, &ev);
+    made += ev.made;
+    broken += ev.broken;
+    slips += ev.slips;
+  }
+  total->made += made;
+  total->broken += broken;
+  total->slips += slips;
+}
+
+/* Step 5: per particle, sum its slots in order, add wall and gravity. */
+static void gather(adem_world *w, double dt, events *total)
+{
+  size_t made = 0, broken = 0, slips = 0;
+  long p, n = (long)w->n;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
+    reduction(+ : made, broken, slips)
+#endif
+  for (p = 0; p < n; p++) {
+    double F[3] = { 0, 0, 0 }, T[3] = { 0, 0, 0 };
+    size_t e;
+    int c;
+    for (e = w->csr_start[p]; e < w->csr_start[p + 1]; e++) {
+      const world_slot *s = &w->slots[w->csr_entry[e] >> 1];
+      if ((w->csr_entry[e] & 1) == 0) {   /* p is i */
+        for (c = 0; c < 3; c++) {
+          F[c] += s->F_i[c];
+          T[c] += s->T_i[c];
+        }
+      } else {                            /* p is j: Newton's third law */
+        for (c = 0; c < 3; c++) {
+          F[c] -= s->F_i[c];
+          T[c] += s->T_j[c];
+        }
+      }
+    }
+    if (w->def.wall) {
+      world_slot *s = &w->wall[p];
+      double gap = w->x[2][p] - w->r[p] - w->def.z_wall;
+      if (s->h.in_contact || gap <= 0) {
+        adem_contact_geom g;
+        double x[3], v[3], om[3];
+        events ev = { 0, 0, 0 };
+        for (c = 0; c < 3; c++) {
+          x[c] = w->x[c][p];
+          v[c] = w->v[c][p];
+          om[c] = w->omega[c][p];
+        }
+        adem_contact_geom_wall(x, v, om, w->r[p], w->def.z_wall, &g);
+        eval_slot(w, s, &g, dt, &ev);
+        made += ev.made;
+        broken += ev.broken;
+        slips += ev.slips;
+        for (c = 0; c < 3; c++) {
+          F[c] += s->F_i[c];
+          T[c] += s->T_i[c];
+        }
+      } else {
+        s->delta = -gap;
+      }
+    }
+    F[2] -= w->m[p] * w->def.gravity;
+    for (c = 0; c < 3; c++) {
+      w->force[c][p] = F[c];
+      w->torque[c][p] = T[c];
+    }
+  }
+  total->made += made;
+  total->broken += broken;
+  total->slips += slips;
+}
+
+static adem_status compute_forces(adem_world *w, double dt, adem_error *err)
+{
+  events ev = { 0, 0, 0 };
+  adem_status status;
+  if (w->need_rebuild ||
+      adem_cells_needs_rebuild(w->cells, w->n, w->x[0], w->x[1], w->x[2])) {
+    if ((status = world_rebuild(w, err)))
+      return status;
+  }
+  eval_pairs(w, dt, &ev);
+  gather(w, dt, &ev);
+  w->stats.made += ev.made;
+  w->stats.broken += ev.broken;
+  w->stats.slips += ev.slips;
+  return ADEM_OK;
+}
+
+/* ---------------------------------------------------------------- */
+/* Stepping                                                         */
+/* ---------------------------------------------------------------- */
+
+static void kick(adem_world *w, double half_dt)
+{
+  long p, n = (long)w->n;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) num_threads(n_threads(w))
+#endif
+  for (p = 0; p < n; p++) {
+    int c;
+    for (c = 0; c < 3; c++) {
+      w->v[c][p] += w->force[c][p] * w->inv_m[p] * half_dt;
+      w->omega[c][p] += w->torque[c][p] * w->inv_I[p] * half_dt;
+    }
+  }
+}
+
+static void drift(adem_world *w, double dt)
+{
+  long p, n = (long)w->n;
+  const double L_x = w->def.L_x, L_y = w->def.L_y;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) num_threads(n_threads(w))
+#endif
+  for (p = 0; p < n; p++) {
+    double x = w->x[0][p] + w->v[0][p] * dt;
+    double y = w->x[1][p] + w->v[1][p] * dt;
+    /* Wrap by at most one period: a particle never crosses a whole box in
+       one step (the pair list would be stale long before). */
+    if (x < 0) x += L_x; else if (x >= L_x) x -= L_x;
+    if (y < 0) y += L_y; else if (y >= L_y) y -= L_y;
+    w->x[0][p] = x;
+    w->x[1][p] = y;
+    w->x[2][p] += w->v[2][p] * dt;
+  }
+}
+
+adem_status adem_integrate_run(adem_world *world, size_t n_steps, adem_error *err)
+{
+  adem_world *w = world;
+  const double dt = w->def.dt;
+  adem_status status;
+  size_t step;
+
+  /* The first step needs the forces of the initial state (evaluated with
+     dt = 0: histories are not advanced).  Later, particles added or moved
+     between runs only need the pair list rebuilt: the others' forces are
+     still those of the last evaluation, and a new particle's is gravity. */
+  if (!w->forces_valid) {
+    if ((status = compute_forces(w, 0.0, err)))
+      return status;
+    w->forces_valid = 1;
+  } else if (w->need_rebuild && (status = world_rebuild(w, err))) {
+    return status;
+  }
+  for (step = 0; step < n_steps; step++) {
+    kick(w, 0.5 * dt);
+    drift(w, dt);
+    if ((status = compute_forces(w, dt, err)))
+      return status;
+    kick(w, 0.5 * dt);
+    w->steps++;
+    w->time = (double)w->steps * dt;
+  }
+  return adem_error_clear(err);
+}

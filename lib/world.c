@@ -1,0 +1,552 @@
+/*
+ * world.c -- the world's bookkeeping: definition, particles, the pair list
+ * and its contact histories, views and diagnostics.
+ *
+ * Forces and time stepping are in integrate.c; the invariants both files
+ * keep are listed in world_impl.h.
+ *
+ * Contact histories across rebuilds.  The neighbour search returns its
+ * pair list sorted by (i, j); the previous list is sorted the same way, so
+ * one merge pass carries every surviving pair's slot (history, dissipation)
+ * into the new list in O(pairs).  A pair that leaves the list cannot be in
+ * contact (see world_impl.h), so only its dissipation needs keeping.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "adem/integrate.h"
+#include "adem/world.h"
+#include "internal.h"
+#include "world_impl.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+adem_world_def adem_world_def_default(void)
+{
+  adem_world_def d;
+  d.L_x = d.L_y = 20e-6;      /* Table S1, L = 20 r_p */
+  d.wall = 1;
+  d.z_wall = 0;
+  d.gravity = 9.81;           /* Table S1 */
+  d.material = adem_material_default();
+  d.wall_material = d.material;   /* physics.md 6 */
+  d.model = adem_model_default();
+  d.r_min = d.r_max = 1e-6;   /* Table S1 */
+  d.U0 = 0.5;                 /* Table S2 */
+  d.dt = 0;                   /* default rule, physics.md 7 */
+  d.skin = 0;                 /* 0.1 r_max */
+  d.threads = 0;
+  return d;
+}
+
+static int finite_positive(double v) { return v > 0 && v < INFINITY; }
+
+adem_status adem_world_def_validate(const adem_world_def *def, adem_error *err)
+{
+  adem_status status;
+  if (!finite_positive(def->L_x))
+    return adem_error_set(err, ADEM_EINVAL, "L_x = %g is out of range: the box "
+                          "period (m) must be > 0 and finite", def->L_x);
+  if (!finite_positive(def->L_y))
+    return adem_error_set(err, ADEM_EINVAL, "L_y = %g is out of range: the box "
+                          "period (m) must be > 0 and finite", def->L_y);
+  if (def->wall != 0 && def->wall != 1)
+    return adem_error_set(err, ADEM_EINVAL, "wall = %d is out of range: it must "
+                          "be 0 (no substrate) or 1", def->wall);
+  if (!isfinite(def->z_wall))
+    return adem_error_set(err, ADEM_EINVAL, "z_wall = %g is out of range: the "
+                          "wall height (m) must be finite", def->z_wall);
+  if (!(def->gravity >= 0 && def->gravity < INFINITY))
+    return adem_error_set(err, ADEM_EINVAL, "gravity = %g is out of range: g "
+                          "(m/s^2) must be >= 0 and finite", def->gravity);
+  if ((status = adem_material_validate(&def->material, "material", err)) ||
+      (status = adem_material_validate(&def->wall_material, "wall_material", err)) ||
+      (status = adem_model_validate(&def->model, "model", err)))
+    return status;
+  if (!finite_positive(def->r_min))
+    return adem_error_set(err, ADEM_EINVAL, "r_min = %g is out of range: the "
+                          "smallest radius (m) must be > 0 and finite", def->r_min);
+  if (!(def->r_max >= def->r_min && def->r_max < INFINITY))
+    return adem_error_set(err, ADEM_EINVAL, "r_max = %g is out of range: the "
+                          "largest radius (m) must be >= r_min = %g and finite",
+                          def->r_max, def->r_min);
+  if (!finite_positive(def->U0))
+    return adem_error_set(err, ADEM_EINVAL, "U0 = %g is out of range: the impact "
+                          "speed (m/s) must be > 0 and finite", def->U0);
+  if (!(def->skin >= 0 && def->skin < INFINITY))
+    return adem_error_set(err, ADEM_EINVAL, "skin = %g is out of range: the "
+                          "Verlet skin (m) must be >= 0 (0: 0.1 r_max) and finite",
+                          def->skin);
+  if (def->threads < 0)
+    return adem_error_set(err, ADEM_EINVAL, "threads = %d is out of range: it "
+                          "must be >= 0 (0: OpenMP's default)", def->threads);
+  if (!(def->dt >= 0 && def->dt < INFINITY))
+    return adem_error_set(err, ADEM_EINVAL, "dt = %g is out of range: the time "
+                          "step (s) must be >= 0 (0: the default rule) and finite",
+                          def->dt);
+  if (def->dt > 0)
+    return adem_integrate_dt_check(def, def->dt, err);
+  return adem_error_clear(err);
+}
+
+/* ---------------------------------------------------------------- */
+/* Allocation                                                       */
+/* ---------------------------------------------------------------- */
+
+static void free_particles(adem_world *w)
+{
+  int c;
+  for (c = 0; c < 3; c++) {
+    free(w->x[c]);
+    free(w->v[c]);
+    free(w->omega[c]);
+    free(w->force[c]);
+    free(w->torque[c]);
+  }
+  free(w->r);
+  free(w->m);
+  free(w->inv_m);
+  free(w->inv_I);
+  free(w->wall);
+}
+
+void adem_world_free(adem_world *world)
+{
+  if (world == NULL)
+    return;
+  free_particles(world);
+  free(world->slots);
+  free(world->slots_spare);
+  free(world->csr_start);
+  free(world->csr_entry);
+  adem_cells_free(world->cells);
+  adem_jkr_table_free(world->table);
+  free(world);
+}
+
+adem_world *adem_world_alloc(const adem_world_def *def, adem_error *err)
+{
+  adem_world *w;
+  adem_cells_def cd = adem_cells_def_default();
+  adem_pair widest;
+
+  if (adem_world_def_validate(def, err))
+    return NULL;
+  w = calloc(1, sizeof *w);
+  if (w == NULL) {
+    adem_error_set(err, ADEM_ENOMEM, "out of memory allocating the world");
+    return NULL;
+  }
+  w->def = *def;
+  if (w->def.dt == 0 &&
+      adem_integrate_contact_time(def, NULL, &w->def.dt, err)) {
+    adem_world_free(w);
+    return NULL;
+  }
+  if (w->def.skin == 0)
+    w->def.skin = 0.1 * def->r_max;   /* [decided here] */
+
+  w->table = adem_jkr_table_alloc(ADEM_JKR_TABLE_DEFAULT_N,
+                                  ADEM_JKR_TABLE_DEFAULT_D_MAX, err);
+  if (w->table == NULL) {
+    adem_world_free(w);
+    return NULL;
+  }
+  /* A neck holds until its surfaces are delta_C apart, and delta_C grows
+     with R (as R^(1/3)): the widest-reaching pair is two r_max spheres. */
+  adem_jkr_pair(def->r_max, &def->material, def->r_max, &def->material,
+                def->model.w, &widest, NULL);
+  cd.L_x = def->L_x;
+  cd.L_y = def->L_y;
+  /* Without a wall any finite height is allowed: a floor far below. */
+  cd.z_min = def->wall ? def->z_wall : -1e300;
+  cd.range = widest.delta_c;
+  cd.skin = w->def.skin;
+  w->cells = adem_cells_alloc(&cd, err);
+  if (w->cells == NULL) {
+    adem_world_free(w);
+    return NULL;
+  }
+  w->need_rebuild = 1;
+  adem_error_clear(err);
+  return w;
+}
+
+const adem_world_def *adem_world_get_def(const adem_world *world)
+{
+  return &world->def;
+}
+
+/* ---------------------------------------------------------------- */
+/* Particles                                                        */
+/* ---------------------------------------------------------------- */
+
+static int grow(void **p, size_t size, size_t cap)
+{
+  void *q = realloc(*p, size * cap);
+  if (q == NULL)
+    return 0;
+  *p = q;
+  return 1;
+}
+
+static adem_status reserve_particles(adem_world *w, size_t need)
+{
+  size_t cap = w->cap ? w->cap : 64;
+  int ok = 1, c;
+  if (need <= w->cap)
+    return ADEM_OK;
+  while (cap < need)
+    cap *= 2;
+  for (c = 0; c < 3; c++) {
+    ok = ok && grow((void **)&w->x[c], sizeof(double), cap);
+    ok = ok && grow((void **)&w->v[c], sizeof(double), cap);
+    ok = ok && grow((void **)&w->omega[c], sizeof(double), cap);
+    ok = ok && grow((void **)&w->force[c], sizeof(double), cap);
+    ok = ok && grow((void **)&w->torque[c], sizeof(double), cap);
+  }
+  ok = ok && grow((void **)&w->r, sizeof(double), cap);
+  ok = ok && grow((void **)&w->m, sizeof(double), cap);
+  ok = ok && grow((void **)&w->inv_m, sizeof(double), cap);
+  ok = ok && grow((void **)&w->inv_I, sizeof(double), cap);
+  ok = ok && grow((void **)&w->wall, sizeof(world_slot), cap);
+  if (!ok)
+    return ADEM_ENOMEM;
+  w->cap = cap;
+  return ADEM_OK;
+}
+
+static double wrap(double x, double L)
+{
+  double y = x - L * floor(x / L);
+  return y < L ? y : 0.0;   /* floor() round-off can give exactly L */
+}
+
+static adem_status check_state(const adem_world *w, const double x[3],
+                               const double v[3], const double omega[3],
+                               adem_error *err)
+{
+  int c;
+  for (c = 0; c < 3; c++)
+    if (!isfinite(x[c]) || !isfinite(v[c]) || (omega && !isfinite(omega[c])))
+      return adem_error_set(err, ADEM_EINVAL, "particle state is not finite: "
+                            "x = (%g, %g, %g), v = (%g, %g, %g)", x[0], x[1],
+                            x[2], v[0], v[1], v[2]);
+  if (w->def.wall && x[2] < w->def.z_wall)
+    return adem_error_set(err, ADEM_EINVAL, "particle z = %g m is below the "
+                          "wall at z_wall = %g m", x[2], w->def.z_wall);
+  return ADEM_OK;
+}
+
+static void place(adem_world *w, size_t i, const double x[3], const double v[3],
+                  const double omega[3])
+{
+  int c;
+  w->x[0][i] = wrap(x[0], w->def.L_x);
+  w->x[1][i] = wrap(x[1], w->def.L_y);
+  w->x[2][i] = x[2];
+  for (c = 0; c < 3; c++) {
+    w->v[c][i] = v[c];
+    w->omega[c][i] = omega ? omega[c] : 0.0;
+    w->torque[c][i] = 0;
+  }
+  /* Until the next evaluation the particle feels gravity alone. */
+  w->force[0][i] = w->force[1][i] = 0;
+  w->force[2][i] = -w->m[i] * w->def.gravity;
+}
+
+adem_status adem_world_add(adem_world *world, const double x[3],
+                           const double v[3], const double omega[3], double r,
+                           adem_error *err)
+{
+  adem_world *w = world;
+  size_t i = w->n;
+  adem_status status;
+  world_slot *s;
+
+  if (!(r >= w->def.r_min && r <= w->def.r_max))
+    return adem_error_set(err, ADEM_EINVAL, "radius r = %g m is out of range: "
+                          "it must lie in [r_min, r_max] = [%g, %g] m",
+                          r, w->def.r_min, w->def.r_max);
+  if ((status = check_state(w, x, v, omega, err)))
+    return status;
+  if (reserve_particles(w, i + 1))
+    return adem_error_set(err, ADEM_ENOMEM, "out of memory adding particle %lu",
+                          (unsigned long)i);
+  w->r[i] = r;
+  w->m[i] = w->def.material.rho * (4.0 / 3.0) * M_PI * r * r * r;
+  w->inv_m[i] = 1.0 / w->m[i];
+  w->inv_I[i] = 1.0 / (0.4 * w->m[i] * r * r);   /* I = (2/5) m r^2 (S1) */
+  s = &w->wall[i];
+  memset(s, 0, sizeof *s);
+  s->i = i;
+  s->j = ADEM_WORLD_WALL;
+  adem_jkr_pair_wall(r, &w->def.material, &w->def.wall_material, w->def.model.w,
+                     &s->pair, NULL);
+  w->n = i + 1;
+  place(w, i, x, v, omega);
+  w->need_rebuild = 1;
+  return adem_error_clear(err);
+}
+
+/* Drops a slot's contact as if it had never been (energy counted as removed). */
+static void drop_contact(adem_world *w, world_slot *s)
+{
+  if (s->h.in_contact)
+    w->removed += world_slot_stored_energy(s);
+  memset(&s->h, 0, sizeof s->h);
+  s->delta = s->F_n = s->E_springs = 0;
+  memset(s->F_i, 0, sizeof s->F_i);
+  memset(s->T_i, 0, sizeof s->T_i);
+  memset(s->T_j, 0, sizeof s->T_j);
+}
+
+adem_status adem_world_set_particle(adem_world *world, size_t i,
+                                    const double x[3], const double v[3],
+                                    const double omega[3], adem_error *err)
+{
+  adem_world *w = world;
+  adem_status status;
+  size_t k;
+  if (i >= w->n)
+    return adem_error_set(err, ADEM_EINVAL, "particle index %lu is out of "
+                          "range: the world has %lu particles",
+                          (unsigned long)i, (unsigned long)w->n);
+  if ((status = check_state(w, x, v, omega, err)))
+    return status;
+  for (k = 0; k < w->n_slots; k++)
+    if (w->slots[k].i == i || w->slots[k].j == i)
+      drop_contact(w, &w->slots[k]);
+  drop_contact(w, &w->wall[i]);
+  place(w, i, x, v, omega);
+  w->need_rebuild = 1;
+  return adem_error_clear(err);
+}
+
+adem_world_view adem_world_get_view(const adem_world *world)
+{
+  adem_world_view view;
+  int c;
+  view.n = world->n;
+  for (c = 0; c < 3; c++) {
+    view.x[c] = world->x[c];
+    view.v[c] = world->v[c];
+    view.omega[c] = world->omega[c];
+    view.force[c] = world->force[c];
+    view.torque[c] = world->torque[c];
+  }
+  view.r = world->r;
+  view.m = world->m;
+  return view;
+}
+
+double adem_world_time(const adem_world *world) { return world->time; }
+size_t adem_world_steps(const adem_world *world) { return world->steps; }
+double adem_world_dt(const adem_world *world) { return world->def.dt; }
+
+/* ---------------------------------------------------------------- */
+/* The pair list                                                    */
+/* ---------------------------------------------------------------- */
+
+double world_slot_stored_energy(const world_slot *s)
+{
+  return adem_jkr_energy(&s->pair, s->delta, 1) + s->E_springs;
+}
+
+void world_retire_slot(adem_world *w, const world_slot *s)
+{
+  int k;
+  for (k = 0; k < DISS_KINDS; k++)
+    w->diss_retired[k] += s->diss[k];
+}
+
+static adem_status build_csr(adem_world *w)
+{
+  size_t n = w->n, k, p;
+  if (w->cap_csr < n + 1 || w->cap_csr < 2 * w->n_slots) {
+    size_t cap = n + 1 > 2 * w->n_slots ? n + 1 : 2 * w->n_slots;
+    cap += cap / 2;
+    if (!grow((void **)&w->csr_start, sizeof(size_t), cap) ||
+        !grow((void **)&w->csr_entry, sizeof(size_t), cap))
+      return ADEM_ENOMEM;
+    w->cap_csr = cap;
+  }
+  /* Count, prefix-sum, then fill in slot order: each particle's entries
+     come out in increasing slot order. */
+  memset(w->csr_start, 0, (n + 1) * sizeof(size_t));
+  for (k = 0; k < w->n_slots; k++) {
+    w->csr_start[w->slots[k].i + 1]++;
+    w->csr_start[w->slots[k].j + 1]++;
+  }
+  for (p = 0; p < n; p++)
+    w->csr_start[p + 1] += w->csr_start[p];
+  /* Fill using csr_start[p] as p's cursor; afterwards csr_start[p] is
+     where p + 1 begins, so shift it back by one. */
+  for (k = 0; k < w->n_slots; k++) {
+    w->csr_entry[w->csr_start[w->slots[k].i]++] = 2 * k;
+    w->csr_entry[w->csr_start[w->slots[k].j]++] = 2 * k + 1;
+  }
+  for (p = n; p > 0; p--)
+    w->csr_start[p] = w->csr_start[p - 1];
+  w->csr_start[0] = 0;
+  return ADEM_OK;
+}
+
+adem_status world_rebuild(adem_world *w, adem_error *err)
+{
+  const adem_cells_pair *pairs;
+  size_t n_pairs, k, old = 0;
+  adem_status status;
+  world_slot *fresh, *swap;
+
+  status = adem_cells_build(w->cells, w->n, w->x[0], w->x[1], w->x[2], w->r, err);
+  if (status)
+    return status;
+  pairs = adem_cells_pairs(w->cells, &n_pairs);
+  if (w->cap_spare < n_pairs) {
+    size_t cap = n_pairs + n_pairs / 2 + 16;
+    if (!grow((void **)&w->slots_spare, sizeof(world_slot), cap))
+      return adem_error_set(err, ADEM_ENOMEM, "out of memory growing the pair "
+                            "list to %lu pairs", (unsigned long)n_pairs);
+    w->cap_spare = cap;
+  }
+  fresh = w->slots_spare;
+  /* Merge: both lists are sorted by (i, j). */
+  for (k = 0; k < n_pairs; k++) {
+    size_t i = pairs[k].i, j = pairs[k].j;
+    while (old < w->n_slots &&
+           (w->slots[old].i < i || (w->slots[old].i == i && w->slots[old].j < j))) {
+      world_retire_slot(w, &w->slots[old]);
+      old++;
+    }
+    if (old < w->n_slots && w->slots[old].i == i && w->slots[old].j == j) {
+      fresh[k] = w->slots[old++];
+    } else {
+      memset(&fresh[k], 0, sizeof fresh[k]);
+      fresh[k].i = i;
+      fresh[k].j = j;
+      adem_jkr_pair(w->r[i], &w->def.material, w->r[j], &w->def.material,
+                    w->def.model.w, &fresh[k].pair, NULL);
+    }
+  }
+  for (; old < w->n_slots; old++)
+    world_retire_slot(w, &w->slots[old]);
+
+  swap = w->slots;
+  w->slots = fresh;
+  w->slots_spare = swap;
+  k = w->cap_slots;
+  w->cap_slots = w->cap_spare;
+  w->cap_spare = k;
+  w->n_slots = n_pairs;
+  w->stats.rebuilds++;
+  w->need_rebuild = 0;
+  if (build_csr(w))
+    return adem_error_set(err, ADEM_ENOMEM, "out of memory indexing the pair list");
+  return ADEM_OK;
+}
+
+/* ---------------------------------------------------------------- */
+/* Diagnostics                                                      */
+/* ---------------------------------------------------------------- */
+
+static size_t copy_contact(const world_slot *s, adem_world_contact *out,
+                           size_t count, size_t max)
+{
+  if (!s->h.in_contact)
+    return count;
+  if (count < max) {
+    out[count].i = s->i;
+    out[count].j = s->j;
+    out[count].delta = s->delta;
+    out[count].F_n = s->F_n;
+    out[count].history = s->h;
+  }
+  return count + 1;
+}
+
+size_t adem_world_get_contacts(const adem_world *world, adem_world_contact *out,
+                               size_t max)
+{
+  size_t k, count = 0;
+  for (k = 0; k < world->n_slots; k++)
+    count = copy_contact(&world->slots[k], out, count, max);
+  if (world->def.wall)
+    for (k = 0; k < world->n; k++)
+      count = copy_contact(&world->wall[k], out, count, max);
+  return count;
+}
+
+adem_world_stats adem_world_get_stats(const adem_world *world)
+{
+  adem_world_stats s = world->stats;
+  size_t k;
+  s.contacts = s.wall_contacts = 0;
+  for (k = 0; k < world->n_slots; k++)
+    s.contacts += (size_t)world->slots[k].h.in_contact;
+  if (world->def.wall)
+    for (k = 0; k < world->n; k++)
+      s.wall_contacts += (size_t)world->wall[k].h.in_contact;
+  s.pairs = world->n_slots;
+  return s;
+}
+
+static void add_slot_energy(const world_slot *s, adem_world_energy *e,
+                            double diss[DISS_KINDS])
+{
+  int k;
+  if (s->h.in_contact) {
+    e->elastic_normal += adem_jkr_energy(&s->pair, s->delta, 1);
+    e->elastic_tangential += s->E_springs;
+  }
+  for (k = 0; k < DISS_KINDS; k++)
+    diss[k] += s->diss[k];
+}
+
+adem_world_energy adem_world_get_energy(const adem_world *world)
+{
+  const adem_world *w = world;
+  adem_world_energy e;
+  double diss[DISS_KINDS];
+  size_t p, k;
+  memset(&e, 0, sizeof e);
+  memcpy(diss, w->diss_retired, sizeof diss);
+  for (p = 0; p < w->n; p++) {
+    double v2 = w->v[0][p] * w->v[0][p] + w->v[1][p] * w->v[1][p] +
+                w->v[2][p] * w->v[2][p];
+    double w2 = w->omega[0][p] * w->omega[0][p] + w->omega[1][p] * w->omega[1][p] +
+                w->omega[2][p] * w->omega[2][p];
+    e.kinetic_trans += 0.5 * w->m[p] * v2;
+    e.kinetic_rot += 0.5 * w2 / w->inv_I[p];
+    e.potential += w->m[p] * w->def.gravity * (w->x[2][p] - w->def.z_wall);
+    if (w->def.wall)
+      add_slot_energy(&w->wall[p], &e, diss);
+  }
+  for (k = 0; k < w->n_slots; k++)
+    add_slot_energy(&w->slots[k], &e, diss);
+  e.dissipated_damping = diss[DISS_DAMPING];
+  e.dissipated_sliding = diss[DISS_SLIDING];
+  e.dissipated_rolling = diss[DISS_ROLLING];
+  e.dissipated_twisting = diss[DISS_TWISTING];
+  e.dissipated_make_break = diss[DISS_MAKE_BREAK];
+  e.removed = w->removed;
+  e.total = e.kinetic_trans + e.kinetic_rot + e.potential + e.elastic_normal +
+            e.elastic_tangential + e.dissipated_damping + e.dissipated_sliding +
+            e.dissipated_rolling + e.dissipated_twisting +
+            e.dissipated_make_break + e.removed;
+  return e;
+}
+
+void adem_world_momentum(const adem_world *world, double p[3])
+{
+  size_t i;
+  int c;
+  for (c = 0; c < 3; c++) {
+    p[c] = 0;
+    for (i = 0; i < world->n; i++)
+      p[c] += world->m[i] * world->v[c][i];
+  }
+}

@@ -1,0 +1,80 @@
+/*
+ * world_impl.h -- the inside of adem_world, shared by world.c (bookkeeping)
+ * and integrate.c (forces and time stepping); not installed.
+ *
+ * Invariants:
+ *   - particle arrays hold n entries (capacity cap); x, y are wrapped into
+ *     [0, L_x) x [0, L_y);
+ *   - slots[0 .. n_slots) is the current pair list, sorted by (i, j) with
+ *     i < j, one slot per pair of the neighbour search; a slot carries its
+ *     contact's history and cumulative dissipation, so a pair that stays in
+ *     the list keeps them across rebuilds;
+ *   - every pair that is in contact is in the list (its centres are closer
+ *     than r_i + r_j + delta_C <= the list cutoff);
+ *   - csr_start/csr_entry list, for each particle, the slots it belongs to
+ *     in increasing slot order (entry = 2 slot + role, role 0 for i, 1 for
+ *     j): summing forces in that order makes the result independent of the
+ *     number of threads;
+ *   - wall[p] is particle p's contact with the substrate.
+ */
+#ifndef ADEM_WORLD_IMPL_H
+#define ADEM_WORLD_IMPL_H
+
+#include "adem/cells.h"
+#include "adem/world.h"
+
+/* Kinds of dissipation, the order of adem_world_energy's fields. */
+enum {
+  DISS_DAMPING, DISS_SLIDING, DISS_ROLLING, DISS_TWISTING, DISS_MAKE_BREAK,
+  DISS_KINDS
+};
+
+/* One contact (or potential contact) and what it remembers. */
+typedef struct world_slot {
+  size_t i, j;                 /* particles; j unused for a wall slot */
+  adem_pair pair;              /* effective properties of the pair */
+  adem_contact_history h;      /* JKR state and tangential histories */
+  double delta;                /* overlap at the last evaluation, m */
+  double F_n;                  /* normal force at the last evaluation, N */
+  double E_springs;            /* tangential spring energy after the last step, J */
+  double F_i[3], T_i[3], T_j[3];  /* what it exerted at the last evaluation */
+  double diss[DISS_KINDS];     /* cumulative dissipation, J */
+} world_slot;
+
+struct adem_world {
+  adem_world_def def;          /* dt resolved */
+  adem_jkr_table *table;
+  adem_cells *cells;
+
+  size_t n, cap;
+  double *x[3], *v[3], *omega[3], *force[3], *torque[3];
+  double *r, *m, *inv_m, *inv_I;
+  world_slot *wall;            /* n of them (used only if def.wall) */
+
+  world_slot *slots;           /* the pair list */
+  size_t n_slots, cap_slots;
+  world_slot *slots_spare;     /* the next pair list, built during a rebuild */
+  size_t cap_spare;
+  size_t *csr_start, *csr_entry;
+  size_t cap_csr;
+  int need_rebuild;            /* set by add/set_particle */
+  int forces_valid;            /* forces of the current state evaluated */
+
+  double time;
+  size_t steps;
+  adem_world_stats stats;      /* event counters (contacts, wall_contacts and
+                                  pairs are recomputed when asked) */
+  double diss_retired[DISS_KINDS]; /* dissipation of slots that left the list */
+  double removed;              /* energy of contacts dropped by set_particle */
+};
+
+/* Folds a slot's dissipation into the world total (the slot leaves). */
+void world_retire_slot(adem_world *w, const world_slot *s);
+
+/* Stored (elastic) energy of a slot that is in contact, J. */
+double world_slot_stored_energy(const world_slot *s);
+
+/* Rebuilds the pair list, carrying histories over.  Serial. */
+adem_status world_rebuild(adem_world *w, adem_error *err);
+
+#endif /* ADEM_WORLD_IMPL_H */

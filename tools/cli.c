@@ -1,0 +1,308 @@
+/*
+ * cli.c -- helpers shared by the adem command-line tools; see cli.h for
+ * the conventions they implement (exit statuses, message format, strict
+ * numbers, atomic output).
+ *
+ * Why atomic output is built this way: rename(2) within one directory
+ * replaces the target in a single step, so the final name holds either
+ * the old file or the complete new one, never a partial write.  That is
+ * why the temporary lives in the target's own directory (rename across
+ * file systems is not atomic, and fails), why the data is fsync'ed before
+ * the rename (otherwise a crash can leave the new name pointing at empty
+ * blocks), and why the directory is synced after it (to make the rename
+ * itself durable).  The temporary starts with a dot so that globs such as
+ * "*.h5" do not pick up a file still being written.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include "cli.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <unistd.h>
+
+static const char *program = "adem";
+
+void cli_set_program(const char *name)
+{
+  program = name;
+}
+
+const char *cli_program(void)
+{
+  return program;
+}
+
+void cli_error(const char *format, ...)
+{
+  va_list args;
+  fprintf(stderr, "%s: ", program);
+  va_start(args, format);
+  vfprintf(stderr, format, args);
+  va_end(args);
+  fputc('\n', stderr);
+}
+
+/* "<tool>: <opt>: '<text>' <reason>\n"; returns CLI_EXIT_USAGE. */
+static int value_error(const char *opt, const char *text, const char *format,
+                       ...) CLI_PRINTF(3, 4);
+
+static int value_error(const char *opt, const char *text, const char *format,
+                       ...)
+{
+  va_list args;
+  fprintf(stderr, "%s: %s: '%s' ", program, opt, text);
+  va_start(args, format);
+  vfprintf(stderr, format, args);
+  va_end(args);
+  fputc('\n', stderr);
+  return CLI_EXIT_USAGE;
+}
+
+/* ------------------------------------------------------------------ */
+/* Strict parsing                                                      */
+/* ------------------------------------------------------------------ */
+
+int cli_parse_double(const char *opt, const char *text, double *value)
+{
+  char *end;
+  double v;
+
+  if (text[0] == '\0')
+    return value_error(opt, text, "is not a number: the value is empty");
+  /* strtod skips leading blanks; a blank here is almost always a quoting
+     mistake, so it is refused rather than silently accepted. */
+  if (isspace((unsigned char)text[0]))
+    return value_error(opt, text, "is not a number: it starts with a blank");
+  errno = 0;
+  v = strtod(text, &end);
+  if (end == text)
+    return value_error(opt, text, "is not a number (expected e.g. 2.5 or "
+                       "1e-6)");
+  if (*end != '\0')
+    return value_error(opt, text, "is not a number: unexpected '%s' after "
+                       "'%.*s'", end, (int)(end - text), text);
+  if (isnan(v))
+    return value_error(opt, text, "is not allowed: the value must be a "
+                       "finite number");
+  if (errno == ERANGE && fabs(v) > 1.0)
+    return value_error(opt, text, "is out of range: too large for a double");
+  if (errno == ERANGE)
+    return value_error(opt, text, "is out of range: too close to zero for a "
+                       "double (it would be rounded)");
+  if (isinf(v))
+    return value_error(opt, text, "is not allowed: the value must be a "
+                       "finite number");
+  *value = v;
+  return 0;
+}
+
+int cli_parse_size(const char *opt, const char *text, size_t *value)
+{
+  const char *p;
+  unsigned long v;
+
+  /* strtoul alone would accept " 12", "+12" and even "-12" (negated
+     modulo ULONG_MAX + 1), so the syntax is checked first. */
+  if (text[0] == '\0')
+    return value_error(opt, text, "is not a whole number: the value is "
+                       "empty");
+  for (p = text; *p != '\0'; p++)
+    if (!isdigit((unsigned char)*p))
+      return value_error(opt, text, "is not a whole number (digits only, "
+                         "e.g. 4096)");
+  errno = 0;
+  v = strtoul(text, NULL, 10);
+  if (errno == ERANGE)
+    return value_error(opt, text, "is out of range: too large");
+#if ULONG_MAX > SIZE_MAX
+  if (v > SIZE_MAX)
+    return value_error(opt, text, "is out of range: too large");
+#endif
+  *value = (size_t)v;
+  return 0;
+}
+
+int cli_range_error(const char *opt, const char *text, const char *allowed)
+{
+  return value_error(opt, text, "is out of range: %s", allowed);
+}
+
+/* ------------------------------------------------------------------ */
+/* Atomic output                                                       */
+/* ------------------------------------------------------------------ */
+
+/* "<tool>: [<opt>: ]cannot write '<path>': <reason>"; returns FAILURE. */
+static int write_error(const char *opt, const char *path, const char *format,
+                       ...) CLI_PRINTF(3, 4);
+
+static int write_error(const char *opt, const char *path, const char *format,
+                       ...)
+{
+  va_list args;
+  fprintf(stderr, "%s: ", program);
+  if (opt != NULL)
+    fprintf(stderr, "%s: ", opt);
+  fprintf(stderr, "cannot write '%s': ", path);
+  va_start(args, format);
+  vfprintf(stderr, format, args);
+  va_end(args);
+  fputc('\n', stderr);
+  return CLI_EXIT_FAILURE;
+}
+
+/* The directory part of path, for messages and syncing: "." if none. */
+static char *directory_of(const char *path)
+{
+  const char *slash = strrchr(path, '/');
+  size_t len;
+  char *dir;
+  if (slash == NULL)
+    return strdup(".");
+  len = (slash == path) ? 1 : (size_t)(slash - path);  /* "/x" -> "/" */
+  dir = malloc(len + 1);
+  if (dir != NULL) {
+    memcpy(dir, path, len);
+    dir[len] = '\0';
+  }
+  return dir;
+}
+
+static void release(cli_atomic *out)
+{
+  free(out->path);
+  free(out->tmp);
+  out->path = out->tmp = NULL;
+  out->fp = NULL;
+}
+
+int cli_atomic_open(cli_atomic *out, const char *opt, const char *path)
+{
+  static const char suffix[] = ".tmpXXXXXX";
+  const char *slash = strrchr(path, '/');
+  const char *base = (slash != NULL) ? slash + 1 : path;
+  size_t dir_len = (size_t)(base - path);  /* including the slash */
+  struct stat st;
+  mode_t mask;
+  int fd;
+
+  out->path = out->tmp = NULL;
+  out->fp = NULL;
+  if (base[0] == '\0')
+    return write_error(opt, path, "that is a directory name, not a file "
+                       "name");
+  if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+    return write_error(opt, path, "%s", strerror(EISDIR));
+  if (lstat(path, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISLNK(st.st_mode))
+    return write_error(opt, path, "it exists and is not a regular file, so "
+                       "it is not replaced");
+
+  out->path = strdup(path);
+  out->tmp = malloc(strlen(path) + 1 + sizeof suffix);
+  if (out->path == NULL || out->tmp == NULL) {
+    release(out);
+    return write_error(opt, path, "%s", strerror(ENOMEM));
+  }
+  /* "<dir>/.<base>.tmpXXXXXX" */
+  memcpy(out->tmp, path, dir_len);
+  out->tmp[dir_len] = '.';
+  strcpy(out->tmp + dir_len + 1, base);
+  strcat(out->tmp, suffix);
+
+  fd = mkstemp(out->tmp);
+  if (fd < 0) {
+    int e = errno;
+    char *dir = directory_of(path);
+    write_error(opt, path, "cannot create a file in directory '%s': %s",
+                dir != NULL ? dir : "?", strerror(e));
+    free(dir);
+    release(out);
+    return CLI_EXIT_FAILURE;
+  }
+  /* mkstemp makes the file 0600; the result should have the permissions
+     of any other new file.  umask() can only be read by setting it. */
+  mask = umask(0);
+  umask(mask);
+  if (fchmod(fd, 0666 & ~mask) != 0 || (out->fp = fdopen(fd, "w")) == NULL) {
+    int e = errno;
+    close(fd);
+    unlink(out->tmp);
+    release(out);
+    return write_error(opt, path, "%s", strerror(e));
+  }
+  return 0;
+}
+
+int cli_atomic_commit(cli_atomic *out)
+{
+  const char *step = NULL;
+  int e = 0;
+  char *dir;
+  int fd;
+  /* A write error is sticky in the stream (ferror), so checking here
+     covers every fprintf/fwrite the caller did not check.  Its errno is
+     the best guess at the cause if the flush itself succeeds. */
+  int earlier = ferror(out->fp), earlier_errno = errno;
+
+  errno = 0;
+  if (fflush(out->fp) != 0 || earlier) {
+    step = "writing";
+    e = (errno != 0 || !earlier) ? errno : earlier_errno;
+  } else if (fsync(fileno(out->fp)) != 0) {
+    step = "syncing";
+    e = errno;
+  }
+  if (fclose(out->fp) != 0 && step == NULL) {
+    step = "closing";
+    e = errno;
+  }
+  out->fp = NULL;
+  if (step == NULL && rename(out->tmp, out->path) != 0) {
+    step = "renaming the temporary into place";
+    e = errno;
+  }
+  if (step != NULL) {
+    write_error(NULL, out->path, "%s failed: %s", step,
+                strerror(e != 0 ? e : EIO));
+    cli_atomic_abort(out);
+    return CLI_EXIT_FAILURE;
+  }
+
+  /* Make the rename durable.  Some file systems cannot sync a directory;
+     the file is complete either way, so failure here is not reported. */
+  dir = directory_of(out->path);
+  if (dir != NULL && (fd = open(dir, O_RDONLY)) >= 0) {
+    fsync(fd);
+    close(fd);
+  }
+  free(dir);
+  release(out);
+  return 0;
+}
+
+void cli_atomic_abort(cli_atomic *out)
+{
+  if (out->fp != NULL)
+    fclose(out->fp);
+  if (out->tmp != NULL)
+    unlink(out->tmp);
+  release(out);
+}
+
+int cli_check_writable(const char *opt, const char *path)
+{
+  cli_atomic probe;
+  int status = cli_atomic_open(&probe, opt, path);
+  if (status == 0)
+    cli_atomic_abort(&probe);
+  return status;
+}

@@ -1,0 +1,144 @@
+/*
+ * cli.h -- small helpers shared by the adem command-line tools (adem-table,
+ * and later adem-collide, adem-deposit).  Tool-internal: nothing here is
+ * library API and nothing is installed.
+ *
+ * Every adem tool behaves the same way, and these helpers are how:
+ *
+ *   - Exit status: CLI_EXIT_OK (0) on success, CLI_EXIT_FAILURE (1) when
+ *     the work itself failed (a file could not be written, ...), and
+ *     CLI_EXIT_USAGE (2) for a bad command line.
+ *   - Messages go to stderr as "<tool>: <message>".  A message about an
+ *     argument names the option, the value given and what is allowed:
+ *
+ *         adem-table: --radius: '-3' is out of range: the radius (m) must
+ *         be > 0 and finite
+ *
+ *   - Numbers are parsed strictly: the whole argument must be a number,
+ *     finite and representable.  "1e-6m", "", " 3", "nan", "inf" and
+ *     "1e999" are all refused, never read as something else.
+ *   - Output files appear atomically: each is written under a temporary
+ *     name in the same directory (".<name>.tmpXXXXXX") and renamed over
+ *     the final name only when complete and synced.  A reader never sees
+ *     half a file, and a failed run leaves no file under the final name
+ *     (an existing file of that name is replaced only on success).
+ *
+ * The functions that can fail print their own message and return the exit
+ * status to use (0 on success), so a tool can write
+ *
+ *     if ((status = cli_parse_double("--radius", optarg, &r)) != 0)
+ *       return status;
+ *
+ * Requires POSIX (mkstemp, fsync, rename); the tools are built with
+ * _POSIX_C_SOURCE 200809L.
+ */
+#ifndef ADEM_TOOLS_CLI_H
+#define ADEM_TOOLS_CLI_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#if defined(__GNUC__)
+#define CLI_PRINTF(fmt, args) __attribute__((format(printf, fmt, args)))
+#else
+#define CLI_PRINTF(fmt, args)
+#endif
+
+/* Exit statuses shared by all adem tools. */
+enum {
+  CLI_EXIT_OK = 0,       /* success */
+  CLI_EXIT_FAILURE = 1,  /* the work failed: I/O, out of memory, ... */
+  CLI_EXIT_USAGE = 2     /* bad command line: unknown option, bad value */
+};
+
+/*
+ * The tool's name, used as the prefix of every message ("adem-table").
+ * Set it once at the start of main(); the default is "adem".  The string
+ * is not copied and must outlive every later call.
+ */
+void cli_set_program(const char *name);
+const char *cli_program(void);
+
+/* Prints "<tool>: <message>\n" on stderr. */
+void cli_error(const char *format, ...) CLI_PRINTF(1, 2);
+
+/* ------------------------------------------------------------------ */
+/* Strict parsing of option values                                     */
+/* ------------------------------------------------------------------ */
+
+/*
+ * Parses text as a finite double (strtod syntax: "2.5", "-1e-6", "0x1p3").
+ * Refuses an empty string, leading blanks, trailing characters, NaN, an
+ * infinity, and values strtod reports out of range (ERANGE: overflow, and
+ * underflow to zero or into the subnormals).  On failure prints
+ * "<tool>: <opt>: '<text>' is not a number (...)" and returns
+ * CLI_EXIT_USAGE, leaving *value untouched; 0 on success.
+ */
+int cli_parse_double(const char *opt, const char *text, double *value);
+
+/*
+ * Parses text as a non-negative decimal integer that fits a size_t: digits
+ * only, no sign, no blanks, no exponent ("4096", not "4.096e3").  Failure
+ * as for cli_parse_double().
+ */
+int cli_parse_size(const char *opt, const char *text, size_t *value);
+
+/*
+ * For a value that parsed but is not allowed: prints
+ * "<tool>: <opt>: '<text>' is out of range: <allowed>" and returns
+ * CLI_EXIT_USAGE.  `allowed` is a sentence fragment such as "the radius (m)
+ * must be > 0 and finite".
+ */
+int cli_range_error(const char *opt, const char *text, const char *allowed);
+
+/* ------------------------------------------------------------------ */
+/* Output files                                                        */
+/* ------------------------------------------------------------------ */
+
+/*
+ * One output file being written atomically.  Fill it with
+ * cli_atomic_open(), write to fp, then end with exactly one of
+ * cli_atomic_commit() or cli_atomic_abort().  (A writer that wants a file
+ * name, such as HDF5, can build its file in memory and write the image to
+ * fp; adem-table does so with HDF5's core driver.)
+ */
+typedef struct cli_atomic {
+  char *path;  /* the final name, as given */
+  char *tmp;   /* the temporary name: same directory, ".<base>.tmpXXXXXX" */
+  FILE *fp;    /* stream open for writing on tmp */
+} cli_atomic;
+
+/*
+ * Creates the temporary file next to `path` (mode 0666 less the umask, as
+ * for any new file) and opens out->fp on it.  Refuses a path that exists
+ * and is not a regular file (a directory, /dev/null, a FIFO: renaming over
+ * it would replace it).  A symbolic link at `path` is replaced by the new
+ * file, not followed.  On failure prints "<tool>: <opt>: cannot write '<path>':
+ * <strerror>" (opt may be NULL), leaves nothing behind, and returns
+ * CLI_EXIT_FAILURE with *out cleared (so cli_atomic_abort() on it is
+ * harmless).
+ */
+int cli_atomic_open(cli_atomic *out, const char *opt, const char *path);
+
+/*
+ * Finishes the file: flushes and closes the stream (a write error that the
+ * stream recorded counts as failure), fsyncs the data, renames the
+ * temporary over the final name and syncs the directory.  On failure
+ * prints a message naming the path, removes the temporary and returns
+ * CLI_EXIT_FAILURE; 0 on success.  Either way *out is released.
+ */
+int cli_atomic_commit(cli_atomic *out);
+
+/* Gives up: closes the stream, removes the temporary, releases *out.
+   Safe to call on a cleared or already released *out. */
+void cli_atomic_abort(cli_atomic *out);
+
+/*
+ * Checks, before any long work, that `path` can be written: that its
+ * directory exists and accepts a new file there, by creating and removing
+ * the very temporary that cli_atomic_open() would.  Message and return as
+ * for cli_atomic_open(); nothing is left behind either way.
+ */
+int cli_check_writable(const char *opt, const char *path);
+
+#endif /* ADEM_TOOLS_CLI_H */
