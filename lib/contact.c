@@ -19,15 +19,16 @@ adem_status adem_contact_geom_pair(const double x_i[3], const double v_i[3],
                                    const double omega_j[3], double r_j,
                                    adem_contact_geom *geom)
 {
-  double dx[3], dist, spin[3];
+  double dx[3], dist, inv_dist, spin[3];
   int c;
   for (c = 0; c < 3; c++)
     dx[c] = x_j[c] - x_i[c];
   dist = vec3_norm(dx);
   if (!(dist > 0))
     return ADEM_EDOM;
+  inv_dist = 1.0 / dist;
   for (c = 0; c < 3; c++) {
-    geom->n[c] = dx[c] / dist;
+    geom->n[c] = dx[c] * inv_dist;
     spin[c] = r_i * omega_i[c] + r_j * omega_j[c];
     geom->omega_rel[c] = omega_i[c] - omega_j[c];
   }

@@ -161,6 +161,11 @@ static void eval_slot(const adem_world *w, world_slot *s,
 /* Forces                                                           */
 /* ---------------------------------------------------------------- */
 
+/* Loops shorter than this run on one thread: below it a parallel region
+   costs more than it saves [decided here, measured on 2 cores].  Results
+   do not depend on it, since no loop's result depends on the threads. */
+#define MIN_PARALLEL_ITEMS 64
+
 static int n_threads(const adem_world *w)
 {
 #ifdef _OPENMP
@@ -181,7 +186,7 @@ static void eval_pairs(adem_world *w, double dt, events *total)
   (void)L_y;
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
-    reduction(+ : made, broken, slips)
+    reduction(+ : made, broken, slips) if (n_slots >= MIN_PARALLEL_ITEMS)
 #endif
   for (k = 0; k < n_slots; k++) {
     world_slot *s = &w->slots[k];
@@ -233,7 +238,7 @@ static void gather(adem_world *w, double dt, events *total)
   long p, n = (long)w->n;
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
-    reduction(+ : made, broken, slips)
+    reduction(+ : made, broken, slips) if (n >= MIN_PARALLEL_ITEMS)
 #endif
   for (p = 0; p < n; p++) {
     double F[3] = { 0, 0, 0 }, T[3] = { 0, 0, 0 };
@@ -314,7 +319,8 @@ static void kick(adem_world *w, double half_dt)
 {
   long p, n = (long)w->n;
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) num_threads(n_threads(w))
+#pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
+    if (n >= MIN_PARALLEL_ITEMS)
 #endif
   for (p = 0; p < n; p++) {
     int c;
@@ -330,7 +336,8 @@ static void drift(adem_world *w, double dt)
   long p, n = (long)w->n;
   const double L_x = w->def.L_x, L_y = w->def.L_y;
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) num_threads(n_threads(w))
+#pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
+    if (n >= MIN_PARALLEL_ITEMS)
 #endif
   for (p = 0; p < n; p++) {
     double x = w->x[0][p] + w->v[0][p] * dt;

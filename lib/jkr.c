@@ -301,16 +301,36 @@ adem_status adem_jkr_energy_hat(double d, double *U_hat)
 /* The look-up table                                                   */
 /* ------------------------------------------------------------------ */
 
+/*
+ * Layout.  Knots are uniform in u (spacing h), so the interval holding a
+ * given u is found by one multiplication, with no search: in a time step
+ * every contact looks the table up once, and a binary search (GSL's
+ * gsl_spline_eval() without an accelerator) costs more than the exact
+ * inversion itself.  GSL builds the natural cubic spline through the
+ * knots (it solves for the spline's derivatives); on each interval that
+ * spline is the cubic with the knots' values y0, y1 and derivatives m0, m1,
+ * which is stored in Horner form in s = (u - u_k)/h in [0, 1):
+ *
+ *     y(s) = a + s (b + s (c + s e)),   a = y0,  b = h m0,
+ *            c = 3 (y1 - y0) - 2 h m0 - h m1,  e = 2 (y0 - y1) + h m0 + h m1.
+ *
+ * One interval's coefficients for F_hat and x fill one 64-byte cache line.
+ * Because the knots are uniform in u rather than in t, placing them needs
+ * t(u): for u >= 0 that is the exact inversion at d = u^2 - 1 (J1), for the
+ * margin u < 0 a bisection of the monotonic J2.
+ */
+#define COEFS 8   /* a, b, c, e for F_hat, then for x */
+
 struct adem_jkr_table {
   size_t n;           /* knots on the physical range */
   size_t n_all;       /* n + 2 TABLE_MARGIN */
+  double h, inv_h;    /* knot spacing in u, and its inverse */
+  double u_first;     /* u of knot 0 (= -TABLE_MARGIN h) */
   double u_max;       /* u at d_max: the last physical knot */
-  double *u;          /* n_all abscissae (J2) */
   double *d;          /* n_all overlaps d = u^2 - 1 (for the knots view) */
-  double *F_hat;      /* n_all values */
-  double *x;          /* n_all values */
-  gsl_spline *spline_F;
-  gsl_spline *spline_x;
+  double *F_hat;      /* n_all knot values */
+  double *x;          /* n_all knot values */
+  double *coef;       /* (n_all - 1) COEFS interval coefficients */
   adem_jkr_table_info info;
 };
 
@@ -318,34 +338,55 @@ void adem_jkr_table_free(adem_jkr_table *table)
 {
   if (table == NULL)
     return;
-  gsl_spline_free(table->spline_F);
-  gsl_spline_free(table->spline_x);
-  free(table->u);
   free(table->d);
   free(table->F_hat);
   free(table->x);
+  free(table->coef);
   free(table);
 }
 
-/* Spline values at u, which the caller guarantees lies inside the knots. */
+/* t at a given table abscissa u (J2 inverted). */
+static double t_of_u(double u)
+{
+  double lo = -S_SEP, hi = 0;
+  int i;
+  if (u >= 0)
+    return solve_t(u * u / CBRT6);   /* J1 with d + 1 = u^2 */
+  /* The unstable-branch margin: u_of_t is increasing, so bisect. */
+  for (i = 0; i < 200 && hi - lo > 4 * DBL_EPSILON * S_SEP; i++) {
+    double mid = 0.5 * (lo + hi);
+    if (u_of_t(mid) < u) lo = mid; else hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+/* The spline at u, which the caller guarantees lies in the knots' span. */
 static void table_lookup(const adem_jkr_table *table, double u,
                          double *F_hat, double *x)
 {
+  double pos = (u - table->u_first) * table->inv_h;
+  size_t k = (size_t)pos;
+  const double *c;
+  double s;
+  if (k > table->n_all - 2)
+    k = table->n_all - 2;
+  s = pos - (double)k;
+  c = table->coef + COEFS * k;
   if (F_hat != NULL)
-    *F_hat = gsl_spline_eval(table->spline_F, u, NULL);
+    *F_hat = c[0] + s * (c[1] + s * (c[2] + s * c[3]));
   if (x != NULL)
-    *x = gsl_spline_eval(table->spline_x, u, NULL);
+    *x = c[4] + s * (c[5] + s * (c[6] + s * c[7]));
 }
 
-/* Measures the error at the midpoint (in t) of every physical interval. */
-static void table_measure(adem_jkr_table *table, double h)
+/* Measures the error at the midpoint of every physical interval. */
+static void table_measure(adem_jkr_table *table)
 {
   size_t k;
   double err_F = 0, err_x = 0;
   for (k = 0; k + 1 < table->n; k++) {
-    double t = (k + 0.5) * h, F_exact, x_exact, F_tab, x_tab;
-    curve_at_t(t, &F_exact, &x_exact);
-    table_lookup(table, u_of_t(t), &F_tab, &x_tab);
+    double u = ((double)k + 0.5) * table->h, F_exact, x_exact, F_tab, x_tab;
+    curve_at_t(t_of_u(u), &F_exact, &x_exact);
+    table_lookup(table, u, &F_tab, &x_tab);
     err_F = fmax(err_F, fabs(F_tab - F_exact) / fmax(1.0, fabs(F_exact)));
     err_x = fmax(err_x, fabs(x_tab - x_exact) / fmax(1.0, x_exact));
   }
@@ -353,13 +394,40 @@ static void table_measure(adem_jkr_table *table, double h)
   table->info.max_error_x = err_x;
 }
 
+/* Horner coefficients of one interval from end values and derivatives. */
+static void hermite(double y0, double y1, double p0, double p1, double *c)
+{
+  c[0] = y0;
+  c[1] = p0;
+  c[2] = 3.0 * (y1 - y0) - 2.0 * p0 - p1;
+  c[3] = 2.0 * (y0 - y1) + p0 + p1;
+}
+
+/* GSL's natural cubic spline through (u, y), its derivative at each knot
+   into m.  Returns nonzero on failure (out of memory). */
+static int spline_derivatives(const double *u, const double *y, size_t n,
+                              double *m)
+{
+  gsl_spline *spline = gsl_spline_alloc(gsl_interp_cspline, n);
+  gsl_interp_accel *acc = gsl_interp_accel_alloc();
+  size_t k;
+  int failed = spline == NULL || acc == NULL;
+  if (!failed)
+    failed = gsl_spline_init(spline, u, y, n) != 0;
+  for (k = 0; !failed && k < n; k++)
+    m[k] = gsl_spline_eval_deriv(spline, u[k], acc);
+  gsl_spline_free(spline);
+  gsl_interp_accel_free(acc);
+  return failed;
+}
+
 adem_jkr_table *adem_jkr_table_alloc(size_t n, double d_max, adem_error *err)
 {
   adem_jkr_table *table;
   gsl_error_handler_t *old_handler;
-  double x_max, t_max, h;
-  size_t k;
-  int failed = 0;
+  double *u = NULL, *m_F = NULL, *m_x = NULL;
+  size_t k, n_all;
+  int failed;
 
   if (n < 16 || n > 10000000) {
     adem_error_set(err, ADEM_EINVAL, "table n = %lu is out of range: the "
@@ -374,52 +442,60 @@ adem_jkr_table *adem_jkr_table_alloc(size_t n, double d_max, adem_error *err)
     return NULL;
   }
   table = calloc(1, sizeof *table);
-  if (table == NULL) {
-    adem_error_set(err, ADEM_ENOMEM, "out of memory allocating the JKR table");
-    return NULL;
+  n_all = n + 2 * TABLE_MARGIN;
+  if (table != NULL) {
+    table->d = malloc(n_all * sizeof(double));
+    table->F_hat = malloc(n_all * sizeof(double));
+    table->x = malloc(n_all * sizeof(double));
+    table->coef = malloc((n_all - 1) * COEFS * sizeof(double));
   }
-  table->n = n;
-  table->n_all = n + 2 * TABLE_MARGIN;
-  table->u = malloc(table->n_all * sizeof(double));
-  table->d = malloc(table->n_all * sizeof(double));
-  table->F_hat = malloc(table->n_all * sizeof(double));
-  table->x = malloc(table->n_all * sizeof(double));
-
-  /* GSL reports allocation failure through its handler, which by default
-     aborts; a library must not, so the handler is off while we build. */
-  old_handler = gsl_set_error_handler_off();
-  if (table->u && table->d && table->F_hat && table->x) {
-    table->spline_F = gsl_spline_alloc(gsl_interp_cspline, table->n_all);
-    table->spline_x = gsl_spline_alloc(gsl_interp_cspline, table->n_all);
-  }
-  if (table->spline_F == NULL || table->spline_x == NULL) {
-    gsl_set_error_handler(old_handler);
+  u = malloc(n_all * sizeof(double));
+  m_F = malloc(n_all * sizeof(double));
+  m_x = malloc(n_all * sizeof(double));
+  if (table == NULL || !table->d || !table->F_hat || !table->x || !table->coef ||
+      !u || !m_F || !m_x) {
     adem_jkr_table_free(table);
+    free(u);
+    free(m_F);
+    free(m_x);
     adem_error_set(err, ADEM_ENOMEM, "out of memory allocating the JKR table "
                    "(%lu knots)", (unsigned long)n);
     return NULL;
   }
+  table->n = n;
+  table->n_all = n_all;
+  table->u_max = sqrt(1.0 + d_max);
+  table->h = table->u_max / (double)(n - 1);
+  table->inv_h = 1.0 / table->h;
+  table->u_first = -(double)TABLE_MARGIN * table->h;
 
-  /* Knots uniform in t from separation (t = 0) to d_max, plus the margins. */
-  adem_jkr_invert(d_max, NULL, &x_max);
-  t_max = sqrt(x_max) - S_SEP;
-  h = t_max / (double)(n - 1);
-  for (k = 0; k < table->n_all; k++) {
-    double t = ((double)k - TABLE_MARGIN) * h;
-    double u = u_of_t(t);
-    table->u[k] = u;
-    table->d[k] = CBRT6 * h_of_t(t) - 1.0;  /* J1 */
+  /* Knots uniform in u, each an exact point of the curve. */
+  for (k = 0; k < n_all; k++) {
+    double t;
+    u[k] = ((double)k - TABLE_MARGIN) * table->h;
+    t = t_of_u(u[k]);
+    table->d[k] = CBRT6 * h_of_t(t) - 1.0;   /* J1 */
     curve_at_t(t, &table->F_hat[k], &table->x[k]);
   }
-  /* The knots of the physical range are exact: d = -1 and d = d_max. */
-  table->d[TABLE_MARGIN] = -1.0;
+  table->d[TABLE_MARGIN] = -1.0;              /* exact ends of the range */
   table->d[TABLE_MARGIN + n - 1] = d_max;
-  table->u_max = table->u[TABLE_MARGIN + n - 1];
 
-  failed |= gsl_spline_init(table->spline_F, table->u, table->F_hat,
-                            table->n_all);
-  failed |= gsl_spline_init(table->spline_x, table->u, table->x, table->n_all);
+  /* GSL reports failure through its handler, which by default aborts; a
+     library must not, so the handler is off while GSL builds. */
+  old_handler = gsl_set_error_handler_off();
+  failed = spline_derivatives(u, table->F_hat, n_all, m_F) ||
+           spline_derivatives(u, table->x, n_all, m_x);
   gsl_set_error_handler(old_handler);
+  if (!failed)
+    for (k = 0; k + 1 < n_all; k++) {
+      hermite(table->F_hat[k], table->F_hat[k + 1], table->h * m_F[k],
+              table->h * m_F[k + 1], table->coef + COEFS * k);
+      hermite(table->x[k], table->x[k + 1], table->h * m_x[k],
+              table->h * m_x[k + 1], table->coef + COEFS * k + 4);
+    }
+  free(u);
+  free(m_F);
+  free(m_x);
   if (failed) {
     adem_jkr_table_free(table);
     adem_error_set(err, ADEM_ENOMEM, "GSL could not build the JKR spline");
@@ -429,7 +505,7 @@ adem_jkr_table *adem_jkr_table_alloc(size_t n, double d_max, adem_error *err)
   table->info.n = n;
   table->info.d_min = -1.0;
   table->info.d_max = d_max;
-  table_measure(table, h);
+  table_measure(table);
   adem_error_clear(err);
   return table;
 }

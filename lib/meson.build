@@ -3,12 +3,14 @@ subdir('adem')
 adem_headers = files(
   'adem/adem.h', 'adem/error.h', 'adem/params.h', 'adem/jkr.h',
   'adem/cells.h',
+  'adem/packing.h',
   'adem/friction.h', 'adem/rolling.h', 'adem/contact.h', 'adem/world.h',
-  'adem/integrate.h')
+  'adem/integrate.h', 'adem/deposit.h')
 
 adem_sources = files(
   'error.c', 'params.c', 'jkr.c', 'friction.c', 'rolling.c', 'contact.c',
-  'cells.c', 'world.c', 'integrate.c',
+  'cells.c', 'world.c', 'integrate.c', 'deposit.c',
+  'packing.c',
   'version.c')
 
 adem_inc = include_directories('.')

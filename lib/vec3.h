@@ -50,12 +50,14 @@ static inline void vec3_axpy(double s, const double x[3], double y[3])
  */
 static inline void vec3_to_tangent_plane(double v[3], const double n[3])
 {
-  double len_old = vec3_norm(v);
-  double len_new;
+  double len2_old = vec3_dot(v, v), len2_new;
+  if (len2_old == 0)
+    return;
   vec3_axpy(-vec3_dot(v, n), n, v);
-  len_new = vec3_norm(v);
-  if (len_new > 0)
-    vec3_scale(v, len_old / len_new);
+  len2_new = vec3_dot(v, v);
+  /* One square root: |v_old| / |v_new| = (|v_old|^2 / |v_new|^2)^(1/2). */
+  if (len2_new > 0)
+    vec3_scale(v, sqrt(len2_old / len2_new));
   else
     v[0] = v[1] = v[2] = 0;
 }

@@ -480,6 +480,23 @@ size_t adem_world_get_contacts(const adem_world *world, adem_world_contact *out,
   return count;
 }
 
+void adem_world_get_coordination(const adem_world *world, size_t *pp,
+                                 size_t *wall)
+{
+  size_t k;
+  if (pp != NULL) {
+    memset(pp, 0, world->n * sizeof *pp);
+    for (k = 0; k < world->n_slots; k++)
+      if (world->slots[k].h.in_contact) {
+        pp[world->slots[k].i]++;
+        pp[world->slots[k].j]++;
+      }
+  }
+  if (wall != NULL)
+    for (k = 0; k < world->n; k++)
+      wall[k] = world->def.wall ? (size_t)world->wall[k].h.in_contact : 0;
+}
+
 adem_world_stats adem_world_get_stats(const adem_world *world)
 {
   adem_world_stats s = world->stats;

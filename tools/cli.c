@@ -28,6 +28,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/types.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 static const char *program = "adem";
@@ -305,4 +306,55 @@ int cli_check_writable(const char *opt, const char *path)
   if (status == 0)
     cli_atomic_abort(&probe);
   return status;
+}
+
+/* ------------------------------------------------------------------ */
+/* Other programs                                                      */
+/* ------------------------------------------------------------------ */
+
+int cli_find_program(const char *name, char *path, size_t size)
+{
+  const char *dirs = getenv("PATH"), *p, *end;
+  if (dirs == NULL)
+    dirs = "/usr/local/bin:/usr/bin:/bin";
+  for (p = dirs;; p = end + 1) {
+    struct stat st;
+    size_t len;
+    int n;
+    end = strchr(p, ':');
+    if (end == NULL)
+      end = p + strlen(p);
+    len = (size_t)(end - p);
+    if (len == 0)
+      n = snprintf(path, size, "./%s", name);
+    else
+      n = snprintf(path, size, "%.*s/%s", (int)len, p, name);
+    if (n > 0 && (size_t)n < size && stat(path, &st) == 0
+        && S_ISREG(st.st_mode) && access(path, X_OK) == 0)
+      return 1;
+    if (*end == '\0')
+      break;
+  }
+  if (size > 0)
+    path[0] = '\0';
+  return 0;
+}
+
+int cli_run_program(const char *path, char *const argv[])
+{
+  pid_t pid;
+  int status;
+  fflush(stdout);
+  fflush(stderr);
+  pid = fork();
+  if (pid < 0)
+    return -1;
+  if (pid == 0) {
+    execv(path, argv);
+    _exit(127);  /* as a shell reports a command it cannot run */
+  }
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR)
+      return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }

@@ -141,4 +141,27 @@ void cli_atomic_abort(cli_atomic *out);
  */
 int cli_check_writable(const char *opt, const char *path);
 
+/* ------------------------------------------------------------------ */
+/* Other programs (for instance gnuplot, to draw a plot)               */
+/* ------------------------------------------------------------------ */
+
+/*
+ * Looks for an executable regular file called `name` in the directories
+ * of $PATH, in order, as execvp() would (an empty entry is the current
+ * directory; an unset PATH means "/usr/local/bin:/usr/bin:/bin").  On
+ * success copies its path into path[0 .. size) and returns 1; returns 0
+ * if there is none or its path does not fit.  Prints nothing.
+ */
+int cli_find_program(const char *name, char *path, size_t size);
+
+/*
+ * Runs the program at `path` with the NULL-terminated argument list argv
+ * (argv[0] is its name), sharing the tool's standard input, output and
+ * error, and waits for it.  stdout and stderr are flushed first, so that
+ * the two programs' output stays in order.  Returns the program's exit
+ * status (0 to 255; 127 if it could not be executed), or -1 if no child
+ * could be created or it was killed by a signal.  Prints nothing.
+ */
+int cli_run_program(const char *path, char *const argv[]);
+
 #endif /* ADEM_TOOLS_CLI_H */

@@ -10,6 +10,8 @@
  *   cells.h     neighbour search: linked cells and a Verlet pair list
  *   world.h     particles, wall, box, contacts and diagnostics
  *   integrate.h velocity-Verlet time stepping and the time-step rule
+ *   deposit.h   the deposition protocol of physics.md 8
+ *   packing.h   packing measures: slab phi, phi(z), Z and P(Z), force histograms
  *   version.h   ADEM_VERSION and adem_version()
  */
 #ifndef ADEM_ADEM_H
@@ -25,5 +27,7 @@
 #include "adem/cells.h"
 #include "adem/world.h"
 #include "adem/integrate.h"
+#include "adem/packing.h"
+#include "adem/deposit.h"
 
 #endif /* ADEM_ADEM_H */

@@ -150,6 +150,14 @@ typedef struct adem_world_contact {
 size_t adem_world_get_contacts(const adem_world *world, adem_world_contact *out,
                                size_t max);
 
+/*
+ * Per-particle numbers of contacts in contact: particle-particle contacts
+ * into pp[i] and the wall contact (0 or 1) into wall[i], for i < n.  Either
+ * array may be NULL; each must hold adem_world_get_view().n entries.
+ */
+void adem_world_get_coordination(const adem_world *world, size_t *pp,
+                                 size_t *wall);
+
 /* Counts of contacts in contact, and events since the world was made. */
 typedef struct adem_world_stats {
   size_t contacts;          /* particle-particle contacts in contact */

@@ -1,0 +1,171 @@
+#!/usr/bin/env bash
+# bench/vs_lammps/run.sh -- the Table S2 deposition (N = 1000, dt = 1e-9 s,
+# one release every (H/U0)/50 = 3.2e-6 s, simulated time N x 3.2e-6 s =
+# 3.2e-3 s) in LAMMPS and in adem, one thread each; prints both wall times,
+# particle-steps per second, the ratio and the peak RSS, and the exact
+# commands.  README.md beside this file says what is compared and why.
+#
+#   bench/vs_lammps/run.sh                    # full case (~7 min LAMMPS + adem)
+#   NRELEASE=100 bench/vs_lammps/run.sh       # quick check
+#
+# Environment:
+#   NRELEASE        particles released (default 1000; the run lasts
+#                   NRELEASE release intervals)
+#   SEED            random seed for both codes (default 12345)
+#   SUBSTRATE       lattice (default: a monolayer of 100 fixed spheres, adhesive)
+#                   or hertzwall (a non-adhesive Hertz wall); see README.md
+#   ADEM_BUILD_DIR  adem's build directory, relative to the repository root
+#                   or absolute (default build)
+#   OUT             where the runs write (default: a new /tmp/adem-vs-lammps.*)
+#   LAMMPS_DIR      reuse the LAMMPS run in this directory instead of running
+#                   it again (it must hold screen.txt and time.txt)
+#   SKIP_LAMMPS=1, SKIP_ADEM=1   run only one side
+#
+# Particle-steps count the released (moving) particles only: particle k
+# (k = 0 .. N-1) is present for N K - k K of the N K steps, so the run has
+# K N (N + 1) / 2 of them (1.6016e9 for the full case).  The 100 fixed
+# substrate spheres of SUBSTRATE=lattice are extra work in both codes and
+# are not counted.
+set -euo pipefail
+
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+
+NRELEASE=${NRELEASE:-1000}
+SEED=${SEED:-12345}
+SUBSTRATE=${SUBSTRATE:-lattice}
+ADEM_BUILD_DIR=${ADEM_BUILD_DIR:-build}
+case "$ADEM_BUILD_DIR" in /*) adem_build=$ADEM_BUILD_DIR ;; *) adem_build=$root/$ADEM_BUILD_DIR ;; esac
+OUT=${OUT:-$(mktemp -d /tmp/adem-vs-lammps.XXXXXX)}
+mkdir -p "$OUT"
+
+case "$SUBSTRATE" in
+  lattice|hertzwall) ;;
+  *) echo "run.sh: SUBSTRATE='$SUBSTRATE': use lattice or hertzwall" >&2; exit 2 ;;
+esac
+
+# The case (physics.md 8, 11).  in.table_s2 derives the same numbers itself
+# from its own defaults; these are what adem is given.
+r_p=1.0e-6; rho=2500; E=1.0e8; nu=0.33; w=0.030; U0=0.5; g=9.81
+mu_f=0.3; theta_crit=0.01; alpha_n=0.4; dt=1.0e-9
+L=$(awk -v r="$r_p" 'BEGIN { printf "%.10g", 20 * r }')
+H=$(awk -v l="$L" 'BEGIN { printf "%.10g", 4 * l }')
+interval=$(awk -v h="$H" -v u="$U0" 'BEGIN { printf "%.10g", (h / u) / 50 }')
+K=$(awk -v i="$interval" -v d="$dt" 'BEGIN { printf "%d", i / d + 0.5 }')
+nsteps=$(awk -v n="$NRELEASE" -v k="$K" 'BEGIN { printf "%d", n * k }')
+t_end=$(awk -v n="$nsteps" -v d="$dt" 'BEGIN { printf "%.10g", n * d }')
+psteps=$(awk -v n="$NRELEASE" -v k="$K" 'BEGIN { printf "%.0f", k * n * (n + 1) / 2 }')
+
+# ------------------------------------------------------------------ helpers
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+need_pkg() {  # need_pkg COMMAND PACKAGE
+  if ! command -v "$1" >/dev/null 2>&1 && [ ! -x "$1" ]; then
+    echo "run.sh: installing Debian package $2" >&2
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "$2" >/dev/null
+  fi
+}
+time_field() {  # time_field FILE "Field name" -- a value from /usr/bin/time -v
+  sed -n "s/^[[:space:]]*$2: //p" "$1" | tail -n 1
+}
+elapsed_s() {  # h:mm:ss or m:ss.ss -> seconds
+  awk -F: '{ s = 0; for (i = 1; i <= NF; i++) s = s * 60 + $i; printf "%.2f", s }' <<<"$1"
+}
+
+need_pkg /usr/bin/time time
+
+# ------------------------------------------------------------------ LAMMPS
+lmp_wall=""; lmp_loop=""; lmp_rss=""; lmp_cmd=""
+if [ "${SKIP_LAMMPS:-0}" != 1 ]; then
+  need_pkg lmp lammps
+  if [ -n "${LAMMPS_DIR:-}" ]; then
+    lmp_dir=$LAMMPS_DIR
+    lmp_cmd="(reused $LAMMPS_DIR)"
+  else
+    lmp_dir=$OUT/lammps
+    mkdir -p "$lmp_dir"
+    lmp_cmd="cd $lmp_dir && OMP_NUM_THREADS=1 /usr/bin/time -v -o time.txt lmp -in $here/in.table_s2 -var nrelease $NRELEASE -var seed $SEED -var substrate $SUBSTRATE -log log.lammps > screen.txt"
+    echo "run.sh: LAMMPS: $lmp_cmd" >&2
+    (cd "$lmp_dir" && OMP_NUM_THREADS=1 /usr/bin/time -v -o time.txt \
+       lmp -in "$here/in.table_s2" -var nrelease "$NRELEASE" -var seed "$SEED" \
+           -var substrate "$SUBSTRATE" -log log.lammps > screen.txt 2>&1) || {
+      echo "run.sh: LAMMPS failed; see $lmp_dir/screen.txt" >&2; exit 1; }
+  fi
+  lmp_loop=$(sed -n 's/^Loop time of \([0-9.eE+-]*\) on .*/\1/p' "$lmp_dir/screen.txt" | tail -n 1)
+  lmp_wall=$(elapsed_s "$(time_field "$lmp_dir/time.txt" 'Elapsed (wall clock) time (h:mm:ss or m:ss)')")
+  lmp_rss=$(time_field "$lmp_dir/time.txt" 'Maximum resident set size (kbytes)')
+  end_line=$(grep '^TABLE_S2_END' "$lmp_dir/screen.txt" | tail -n 1 || true)
+  mobile=$(sed -n 's/.*mobile=\([0-9]*\).*/\1/p' <<<"$end_line")
+  if grep -qi 'nan' <<<"$end_line"; then
+    echo "run.sh: WARNING: LAMMPS ended with NaN: $end_line" >&2
+  fi
+  if [ -n "$mobile" ] && [ "$mobile" != "$NRELEASE" ]; then
+    echo "run.sh: WARNING: LAMMPS ended with $mobile of $NRELEASE released particles (lost through the top); particle-steps are then an overestimate" >&2
+  fi
+fi
+
+# ------------------------------------------------------------------ adem
+# adem-deposit is being written; these are the options it is expected to
+# take, as key=value.  Edit this block when its interface settles.
+adem_bin=$adem_build/tools/adem-deposit
+adem_args=(
+  N="$NRELEASE" r_p="$r_p" rho="$rho" E="$E" nu="$nu" w="$w" U0="$U0"
+  L="$L" H="$H" g="$g" mu_f="$mu_f" theta_crit="$theta_crit" alpha_n="$alpha_n"
+  dt="$dt" release_interval="$interval" seed="$SEED" threads=1
+  # LAMMPS's jkr breaks a contact at the load-controlled pull-off point
+  break_rule=load
+  # a fixed simulated time, as in LAMMPS: no stop when the bed is at rest
+  t_max="$t_end" stop=time
+)
+case "$SUBSTRATE" in
+  # 10 x 10 square monolayer of fixed spheres of radius r_p, centres at
+  # z = r_p, adhesive with the particles' model, m* = m_i against them,
+  # no wall (or a wall at z = 0 that no sphere reaches).
+  lattice)   adem_args+=(substrate=lattice wall=0) ;;
+  # a plane wall at z = 0 with w = 0 (Hertz): no adhesion, no rolling
+  # resistance, F_crit = mu_f |F_ne|; particles still adhere to each other.
+  hertzwall) adem_args+=(substrate=wall wall_w=0) ;;
+esac
+
+adem_wall=""; adem_rss=""; adem_cmd=""
+if [ "${SKIP_ADEM:-0}" != 1 ]; then
+  if [ ! -x "$adem_bin" ]; then
+    echo "run.sh: $adem_bin does not exist (build adem-deposit first); skipping adem" >&2
+  else
+    adem_dir=$OUT/adem
+    mkdir -p "$adem_dir"
+    adem_cmd="cd $adem_dir && OMP_NUM_THREADS=1 /usr/bin/time -v -o time.txt $adem_bin ${adem_args[*]} > screen.txt"
+    echo "run.sh: adem: $adem_cmd" >&2
+    if (cd "$adem_dir" && OMP_NUM_THREADS=1 /usr/bin/time -v -o time.txt \
+          "$adem_bin" "${adem_args[@]}" > screen.txt 2>&1); then
+      adem_wall=$(elapsed_s "$(time_field "$adem_dir/time.txt" 'Elapsed (wall clock) time (h:mm:ss or m:ss)')")
+      adem_rss=$(time_field "$adem_dir/time.txt" 'Maximum resident set size (kbytes)')
+    else
+      echo "run.sh: adem-deposit failed; see $adem_dir/screen.txt" >&2
+    fi
+  fi
+fi
+
+# ------------------------------------------------------------------ report
+rate() { [ -n "$1" ] && awk -v p="$psteps" -v t="$1" 'BEGIN { printf "%.3g", p / t }' || echo "-"; }
+mib()  { [ -n "$1" ] && awk -v k="$1" 'BEGIN { printf "%.1f", k / 1024 }' || echo "-"; }
+
+echo
+echo "Table S2 deposition: N=$NRELEASE released, K=$K steps between releases, $nsteps steps of dt=$dt s (t=$t_end s), substrate=$SUBSTRATE, one thread"
+echo "particle-steps (released particles): $psteps"
+printf '%-8s %12s %12s %16s %14s\n' code "wall (s)" "loop (s)" "particle-steps/s" "peak RSS (MiB)"
+printf '%-8s %12s %12s %16s %14s\n' LAMMPS "${lmp_wall:--}" "${lmp_loop:--}" "$(rate "$lmp_wall")" "$(mib "$lmp_rss")"
+printf '%-8s %12s %12s %16s %14s\n' adem "${adem_wall:--}" "-" "$(rate "$adem_wall")" "$(mib "$adem_rss")"
+if [ -n "$lmp_loop" ]; then
+  echo "LAMMPS particle-steps/s over its loop time alone: $(rate "$lmp_loop")"
+fi
+if [ -n "$lmp_wall" ] && [ -n "$adem_wall" ]; then
+  awk -v a="$adem_wall" -v l="$lmp_wall" 'BEGIN {
+    printf "ratio: adem wall / LAMMPS wall = %.3f  (adem is %.2fx %s)\n",
+           a / l, (a < l ? l / a : a / l), (a < l ? "faster" : "slower") }'
+fi
+echo "commands:"
+[ -n "$lmp_cmd" ] && echo "  $lmp_cmd"
+[ -n "$adem_cmd" ] && echo "  $adem_cmd"
+echo "outputs in $OUT"

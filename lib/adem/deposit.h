@@ -1,0 +1,152 @@
+/*
+ * adem/deposit.h -- the deposition protocol of physics.md 8 (SI section II,
+ * Table S1): spheres released one after another above a substrate until
+ * the bed they build is at rest.
+ *
+ *   - N spheres of radius r_p, released at random (x, y), uniform over the
+ *     box, at height z_in = H above the substrate, with velocity (0, 0, -U0)
+ *     and no spin, one every release_interval seconds.  A spot that would
+ *     overlap a sphere already there is redrawn.
+ *   - If the bed's top (the highest surface point of a sphere that touches
+ *     something) comes within top_gap of z_in, z_in moves up to keep that
+ *     gap; the number of such moves is reported.
+ *   - A sphere that rises above z_in (moving up) is taken out and released
+ *     again at once as a new sphere from a fresh spot at z_in; the number
+ *     of such re-releases is reported.
+ *   - The run ends when all N are released and the bed is at rest, or at
+ *     the time limit.  At rest (physics.md 8): since the last release, for
+ *     rest_window seconds no contact has been made or broken and none has
+ *     reached a sliding, rolling or twisting limit -- or, whichever comes
+ *     first, the total kinetic energy is below rest_energy_fraction
+ *     * N * m U0^2 / 2.
+ *
+ * The world is an ordinary adem_world (world.h): a caller may inspect it
+ * between calls of adem_deposit_advance(), which runs the protocol in
+ * slices so that a tool can print progress or stop.
+ *
+ * Reproducibility: all randomness comes from one GSL generator
+ * (gsl_rng_mt19937) seeded with def.seed; the same definitions and seed
+ * give the same run, bit for bit, for any number of threads.
+ */
+#ifndef ADEM_DEPOSIT_H
+#define ADEM_DEPOSIT_H
+
+#include <stddef.h>
+
+#include "adem/error.h"
+#include "adem/world.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The protocol's parameters.  Fill with adem_deposit_def_default(). */
+typedef struct adem_deposit_def {
+  size_t N;                    /* spheres to release, >= 1. Default 1000 (Table S1) */
+  double r_p;                  /* their radius, m. Default 1e-6 (Table S1); must
+                                  equal the world's r_min = r_max */
+  double U0;                   /* release speed, m/s, > 0. Default 0.5 (Table S2) */
+  double H;                    /* release height above the substrate, m; 0 means
+                                  4 L_x (Table S1: H = 4 L). Default 0 */
+  double release_interval;     /* s between releases; 0 means (H/U0)/50, about 50
+                                  spheres in flight [decided here]. Default 0 */
+  double top_gap;              /* least gap between the bed's top and z_in, m;
+                                  0 means 4 r_p [decided here]. Default 0 */
+  double rest_window;          /* quiet time that means "at rest", s; 0 means
+                                  100 small-oscillation periods at zero load,
+                                  100 * 2 pi (m* / k_N(a0))^(1/2) (physics.md 8).
+                                  Default 0 */
+  double rest_energy_fraction; /* kinetic-energy rest threshold, as a fraction of
+                                  N m U0^2 / 2, >= 0. Default 1e-6 (physics.md 8) */
+  double time_limit;           /* simulated time at which the run stops anyway, s;
+                                  0 means 2 (N release_interval + H/U0) + 10
+                                  rest windows [decided here]. Default 0 */
+  unsigned long seed;          /* seed of the random generator. Default 1 */
+} adem_deposit_def;
+
+adem_deposit_def adem_deposit_def_default(void);
+
+/*
+ * Checks *def against the world it will run in (*world): every field's
+ * range, r_p = world->r_min = world->r_max, a wall present, gravity along
+ * -z, and that the N spheres can fit below the release height (their
+ * volume must not exceed 0.64 -- random close packing -- of L_x L_y H).
+ * The world definition itself is validated too.  ADEM_EINVAL with a
+ * message naming the field, its value and the allowed range.
+ */
+adem_status adem_deposit_def_validate(const adem_deposit_def *def,
+                                      const adem_world_def *world,
+                                      adem_error *err);
+
+/*
+ * Replaces every field of *def that is 0 meaning "default" (H,
+ * release_interval, top_gap, rest_window, time_limit) by its value for the
+ * world *world, after validating both.  adem_deposit_alloc() does the
+ * same; a tool calls this to print the configuration a run will use.
+ */
+adem_status adem_deposit_def_resolve(adem_deposit_def *def,
+                                     const adem_world_def *world,
+                                     adem_error *err);
+
+/* Why a deposition ended. */
+typedef enum adem_deposit_end {
+  ADEM_DEPOSIT_RUNNING = 0,    /* not ended yet */
+  ADEM_DEPOSIT_AT_REST_QUIET,  /* no contact event for rest_window */
+  ADEM_DEPOSIT_AT_REST_ENERGY, /* kinetic energy below the threshold */
+  ADEM_DEPOSIT_TIME_LIMIT      /* time_limit reached first */
+} adem_deposit_end;
+
+/* Name of an end reason: "running", "at rest (quiet)", ... */
+const char *adem_deposit_end_name(adem_deposit_end end);
+
+/* Progress of a deposition. */
+typedef struct adem_deposit_progress {
+  size_t released;             /* spheres released so far (<= N) */
+  size_t rereleased;           /* spheres taken out above z_in and released again */
+  size_t z_in_moves;           /* times z_in moved up to keep top_gap */
+  size_t redraws;              /* release spots redrawn because of an overlap */
+  double z_in;                 /* current release height above the substrate, m */
+  double bed_top;              /* highest surface point of a touching sphere, m */
+  double time;                 /* simulated time, s */
+  double last_event_time;      /* last contact made, broken or at a limit, s */
+  adem_deposit_end end;        /* ADEM_DEPOSIT_RUNNING until done */
+} adem_deposit_progress;
+
+typedef struct adem_deposit adem_deposit;
+
+/*
+ * Validates both definitions, makes the world (adem_world_alloc) and the
+ * generator.  NULL with a message on failure.
+ */
+adem_deposit *adem_deposit_alloc(const adem_world_def *world,
+                                 const adem_deposit_def *def, adem_error *err);
+
+/* Frees the deposition and its world; NULL is a no-op. */
+void adem_deposit_free(adem_deposit *dep);
+
+/*
+ * Runs the protocol for at most max_steps time steps, or until it ends.
+ * Returns ADEM_OK (check adem_deposit_get_progress().end), or the status of
+ * a failed step (adem_integrate_run()).
+ */
+adem_status adem_deposit_advance(adem_deposit *dep, size_t max_steps,
+                                 adem_error *err);
+
+adem_deposit_progress adem_deposit_get_progress(const adem_deposit *dep);
+
+/* The resolved definition (H, release_interval, ... never 0). */
+const adem_deposit_def *adem_deposit_get_def(const adem_deposit *dep);
+
+/* The world being deposited into; valid until adem_deposit_free(). */
+adem_world *adem_deposit_world(adem_deposit *dep);
+const adem_world *adem_deposit_world_const(const adem_deposit *dep);
+
+/* The adhesion number Ad = w / (2 rho_p U0^2 r_p) (Li & Marshall 2007). */
+double adem_deposit_adhesion_number(const adem_world_def *world,
+                                    const adem_deposit_def *def);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* ADEM_DEPOSIT_H */

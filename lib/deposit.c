@@ -1,0 +1,416 @@
+/*
+ * deposit.c -- the deposition protocol of physics.md 8 (see adem/deposit.h).
+ *
+ * The protocol is a loop of slices.  Each slice runs the world up to the
+ * next moment something has to be decided, which is the earliest of
+ *
+ *   - the next release time (releases are at k * release_interval),
+ *   - the next bookkeeping check (every CHECK_STEPS steps: re-releases,
+ *     the bed's top and z_in, the rest criteria),
+ *   - the caller's step budget,
+ *
+ * so that the time-step loop itself (integrate.c) knows nothing of the
+ * protocol.  Checking every CHECK_STEPS steps instead of every step delays
+ * a decision by at most CHECK_STEPS dt (0.2 us for the defaults), which is
+ * far below every time scale of the protocol (release interval 3.2 us,
+ * rest window 15 us).
+ *
+ * Invariant: every sphere released is in the world; released <= N; the
+ * world's particle i is the i-th release.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_rng.h>
+
+#include "adem/deposit.h"
+#include "adem/integrate.h"
+#include "internal.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/* Steps between bookkeeping checks [decided here; see the top]. */
+#define CHECK_STEPS 100
+/* Attempts at a non-overlapping release spot before giving up. */
+#define MAX_REDRAWS 10000
+
+struct adem_deposit {
+  adem_deposit_def def;        /* resolved: no field left 0 that means "default" */
+  adem_world *world;
+  gsl_rng *rng;
+  adem_deposit_progress progress;
+  size_t events_seen;          /* made + broken + slips at the last check */
+  double last_release_time;
+  double kinetic_threshold;    /* J */
+  size_t *coordination;        /* scratch: contacts per particle */
+  size_t *wall_contact;
+  size_t cap_scratch;
+};
+
+adem_deposit_def adem_deposit_def_default(void)
+{
+  adem_deposit_def d;
+  d.N = 1000;                  /* Table S1 */
+  d.r_p = 1e-6;                /* Table S1 */
+  d.U0 = 0.5;                  /* Table S2 */
+  d.H = 0;                     /* 4 L */
+  d.release_interval = 0;      /* (H/U0)/50 */
+  d.top_gap = 0;               /* 4 r_p */
+  d.rest_window = 0;           /* 100 T_osc */
+  d.rest_energy_fraction = 1e-6;
+  d.time_limit = 0;
+  d.seed = 1;
+  return d;
+}
+
+const char *adem_deposit_end_name(adem_deposit_end end)
+{
+  switch (end) {
+  case ADEM_DEPOSIT_RUNNING:        return "running";
+  case ADEM_DEPOSIT_AT_REST_QUIET:  return "at rest (no contact event for the rest window)";
+  case ADEM_DEPOSIT_AT_REST_ENERGY: return "at rest (kinetic energy below the threshold)";
+  case ADEM_DEPOSIT_TIME_LIMIT:     return "time limit reached";
+  }
+  return "unknown";
+}
+
+double adem_deposit_adhesion_number(const adem_world_def *world,
+                                    const adem_deposit_def *def)
+{
+  return world->model.w / (2.0 * world->material.rho * def->U0 * def->U0 * def->r_p);
+}
+
+/* The small-oscillation period at zero load of a pair of r_p spheres. */
+static double oscillation_period(const adem_world_def *world, double r_p)
+{
+  adem_pair p;
+  if (adem_jkr_pair(r_p, &world->material, r_p, &world->material, world->model.w,
+                    &p, NULL) || p.w == 0)
+    return 0;
+  return 2.0 * M_PI * sqrt(p.m_eff / adem_jkr_stiffness(&p, p.a0));
+}
+
+static int nonneg_finite(double v) { return v >= 0 && v < INFINITY; }
+
+adem_status adem_deposit_def_validate(const adem_deposit_def *def,
+                                      const adem_world_def *world,
+                                      adem_error *err)
+{
+  adem_status status;
+  double H, volume;
+  if ((status = adem_world_def_validate(world, err)))
+    return status;
+  if (def->N < 1 || def->N > 100000000)
+    return adem_error_set(err, ADEM_EINVAL, "N = %lu is out of range: the number "
+                          "of spheres must be in [1, 1e8]", (unsigned long)def->N);
+  if (!(def->r_p > 0 && def->r_p < INFINITY))
+    return adem_error_set(err, ADEM_EINVAL, "r_p = %g is out of range: the radius "
+                          "(m) must be > 0 and finite", def->r_p);
+  if (world->r_min != def->r_p || world->r_max != def->r_p)
+    return adem_error_set(err, ADEM_EINVAL, "r_p = %g m does not match the world's "
+                          "radius range [%g, %g] m: set r_min = r_max = r_p",
+                          def->r_p, world->r_min, world->r_max);
+  if (!(def->U0 > 0 && def->U0 < INFINITY))
+    return adem_error_set(err, ADEM_EINVAL, "U0 = %g is out of range: the release "
+                          "speed (m/s) must be > 0 and finite", def->U0);
+  if (!nonneg_finite(def->H))
+    return adem_error_set(err, ADEM_EINVAL, "H = %g is out of range: the release "
+                          "height (m) must be > 0 (or 0: 4 L) and finite", def->H);
+  if (!nonneg_finite(def->release_interval))
+    return adem_error_set(err, ADEM_EINVAL, "release_interval = %g is out of range: "
+                          "it must be > 0 s (or 0: (H/U0)/50) and finite",
+                          def->release_interval);
+  if (!nonneg_finite(def->top_gap))
+    return adem_error_set(err, ADEM_EINVAL, "top_gap = %g is out of range: it must "
+                          "be > 0 m (or 0: 4 r_p) and finite", def->top_gap);
+  if (!nonneg_finite(def->rest_window))
+    return adem_error_set(err, ADEM_EINVAL, "rest_window = %g is out of range: it "
+                          "must be > 0 s (or 0: 100 oscillation periods) and finite",
+                          def->rest_window);
+  if (!nonneg_finite(def->rest_energy_fraction))
+    return adem_error_set(err, ADEM_EINVAL, "rest_energy_fraction = %g is out of "
+                          "range: it must be >= 0 and finite", def->rest_energy_fraction);
+  if (!nonneg_finite(def->time_limit))
+    return adem_error_set(err, ADEM_EINVAL, "time_limit = %g is out of range: it "
+                          "must be > 0 s (or 0: the default) and finite", def->time_limit);
+  if (!world->wall)
+    return adem_error_set(err, ADEM_EINVAL, "wall = 0: a deposition needs the "
+                          "substrate wall (wall = 1)");
+  if (world->model.w == 0 && def->rest_window == 0)
+    return adem_error_set(err, ADEM_EINVAL, "rest_window = 0 needs adhesion: "
+                          "without it (w = 0) there is no oscillation period; "
+                          "give rest_window in seconds");
+  H = def->H > 0 ? def->H : 4.0 * world->L_x;
+  if (H <= 2.0 * def->r_p)
+    return adem_error_set(err, ADEM_EINVAL, "H = %g m is too low: the release "
+                          "height must exceed the diameter 2 r_p = %g m",
+                          H, 2.0 * def->r_p);
+  volume = (double)def->N * (4.0 / 3.0) * M_PI * pow(def->r_p, 3);
+  if (volume > 0.64 * world->L_x * world->L_y * H)
+    return adem_error_set(err, ADEM_EINVAL, "N = %lu spheres of radius %g m cannot "
+                          "fit below the release height H = %g m in a %g x %g m box: "
+                          "even at random close packing (0.64) at most %.0f fit; "
+                          "lower N or raise H or L", (unsigned long)def->N, def->r_p,
+                          H, world->L_x, world->L_y,
+                          floor(0.64 * world->L_x * world->L_y * H /
+                                ((4.0 / 3.0) * M_PI * pow(def->r_p, 3))));
+  return adem_error_clear(err);
+}
+
+adem_status adem_deposit_def_resolve(adem_deposit_def *def,
+                                     const adem_world_def *world,
+                                     adem_error *err)
+{
+  adem_status status = adem_deposit_def_validate(def, world, err);
+  if (status)
+    return status;
+  if (def->H == 0)
+    def->H = 4.0 * world->L_x;                         /* Table S1 */
+  if (def->release_interval == 0)
+    def->release_interval = def->H / def->U0 / 50.0;   /* physics.md 8 */
+  if (def->top_gap == 0)
+    def->top_gap = 4.0 * def->r_p;                     /* physics.md 8 */
+  if (def->rest_window == 0)
+    def->rest_window = 100.0 * oscillation_period(world, def->r_p);
+  if (def->time_limit == 0)
+    def->time_limit = 2.0 * ((double)def->N * def->release_interval +
+                             def->H / def->U0) + 10.0 * def->rest_window;
+  return ADEM_OK;
+}
+
+void adem_deposit_free(adem_deposit *dep)
+{
+  if (dep == NULL)
+    return;
+  adem_world_free(dep->world);
+  gsl_rng_free(dep->rng);
+  free(dep->coordination);
+  free(dep->wall_contact);
+  free(dep);
+}
+
+adem_deposit *adem_deposit_alloc(const adem_world_def *world,
+                                 const adem_deposit_def *def, adem_error *err)
+{
+  adem_deposit *dep;
+  adem_deposit_def *d;
+  double m;
+  if (adem_deposit_def_validate(def, world, err))
+    return NULL;
+  dep = calloc(1, sizeof *dep);
+  if (dep == NULL) {
+    adem_error_set(err, ADEM_ENOMEM, "out of memory allocating the deposition");
+    return NULL;
+  }
+  dep->def = *def;
+  d = &dep->def;
+  adem_deposit_def_resolve(d, world, NULL);
+  dep->world = adem_world_alloc(world, err);
+  dep->rng = gsl_rng_alloc(gsl_rng_mt19937);
+  if (dep->world == NULL || dep->rng == NULL) {
+    if (dep->rng == NULL)
+      adem_error_set(err, ADEM_ENOMEM, "out of memory allocating the generator");
+    adem_deposit_free(dep);
+    return NULL;
+  }
+  gsl_rng_set(dep->rng, def->seed);
+  m = world->material.rho * (4.0 / 3.0) * M_PI * pow(d->r_p, 3);
+  dep->kinetic_threshold = d->rest_energy_fraction * (double)d->N * 0.5 * m *
+                           d->U0 * d->U0;
+  dep->progress.z_in = d->H;
+  dep->progress.end = ADEM_DEPOSIT_RUNNING;
+  dep->last_release_time = -INFINITY;
+  adem_error_clear(err);
+  return dep;
+}
+
+adem_deposit_progress adem_deposit_get_progress(const adem_deposit *dep)
+{
+  return dep->progress;
+}
+
+const adem_deposit_def *adem_deposit_get_def(const adem_deposit *dep)
+{
+  return &dep->def;
+}
+
+adem_world *adem_deposit_world(adem_deposit *dep) { return dep->world; }
+
+const adem_world *adem_deposit_world_const(const adem_deposit *dep)
+{
+  return dep->world;
+}
+
+/* ---------------------------------------------------------------- */
+/* Releases                                                         */
+/* ---------------------------------------------------------------- */
+
+/* A spot at height z_in (above the wall) where a sphere overlaps nothing. */
+static adem_status draw_spot(adem_deposit *dep, double x[3], adem_error *err)
+{
+  const adem_world_def *wd = adem_world_get_def(dep->world);
+  adem_world_view view = adem_world_get_view(dep->world);
+  double reach = 2.0 * dep->def.r_p;
+  int attempt;
+  x[2] = wd->z_wall + dep->progress.z_in;
+  for (attempt = 0; attempt < MAX_REDRAWS; attempt++) {
+    size_t i;
+    int free_spot = 1;
+    x[0] = wd->L_x * gsl_rng_uniform(dep->rng);
+    x[1] = wd->L_y * gsl_rng_uniform(dep->rng);
+    for (i = 0; i < view.n && free_spot; i++) {
+      double dz = view.x[2][i] - x[2], dx, dy;
+      if (fabs(dz) >= reach)
+        continue;
+      dx = view.x[0][i] - x[0];
+      dy = view.x[1][i] - x[1];
+      dx -= wd->L_x * floor(dx / wd->L_x + 0.5);
+      dy -= wd->L_y * floor(dy / wd->L_y + 0.5);
+      free_spot = dx * dx + dy * dy + dz * dz >= reach * reach;
+    }
+    if (free_spot)
+      return ADEM_OK;
+    dep->progress.redraws++;
+  }
+  return adem_error_set(err, ADEM_EINVAL, "no free release spot at z_in = %g m "
+                        "after %d draws: the release plane is crowded; raise "
+                        "release_interval", dep->progress.z_in, MAX_REDRAWS);
+}
+
+static adem_status release(adem_deposit *dep, adem_error *err)
+{
+  double x[3], v[3] = { 0, 0, 0 };
+  adem_status status = draw_spot(dep, x, err);
+  if (status)
+    return status;
+  v[2] = -dep->def.U0;
+  status = adem_world_add(dep->world, x, v, NULL, dep->def.r_p, err);
+  if (status)
+    return status;
+  dep->progress.released++;
+  dep->last_release_time = adem_world_time(dep->world);
+  return ADEM_OK;
+}
+
+/* ---------------------------------------------------------------- */
+/* Bookkeeping                                                      */
+/* ---------------------------------------------------------------- */
+
+static adem_status grow_scratch(adem_deposit *dep, size_t n)
+{
+  size_t *a, *b;
+  if (n <= dep->cap_scratch)
+    return ADEM_OK;
+  a = realloc(dep->coordination, n * sizeof *a);
+  if (a != NULL)
+    dep->coordination = a;
+  b = realloc(dep->wall_contact, n * sizeof *b);
+  if (b != NULL)
+    dep->wall_contact = b;
+  if (a == NULL || b == NULL)
+    return ADEM_ENOMEM;
+  dep->cap_scratch = n;
+  return ADEM_OK;
+}
+
+/* Re-releases, the bed's top and z_in, and the rest criteria. */
+static adem_status check(adem_deposit *dep, adem_error *err)
+{
+  adem_world *w = dep->world;
+  const adem_world_def *wd = adem_world_get_def(w);
+  adem_world_view view = adem_world_get_view(w);
+  adem_world_stats stats = adem_world_get_stats(w);
+  adem_deposit_progress *p = &dep->progress;
+  double now = adem_world_time(w), top = 0;
+  size_t events = stats.made + stats.broken + stats.slips, i;
+  adem_status status;
+
+  if (events != dep->events_seen) {
+    dep->events_seen = events;
+    p->last_event_time = now;
+  }
+  p->time = now;
+
+  /* Spheres that bounced back above the release plane start again. */
+  for (i = 0; i < view.n; i++) {
+    if (view.x[2][i] - wd->z_wall > p->z_in && view.v[2][i] > 0) {
+      double x[3], v[3] = { 0, 0, 0 };
+      if ((status = draw_spot(dep, x, err)))
+        return status;
+      v[2] = -dep->def.U0;
+      if ((status = adem_world_set_particle(w, i, x, v, NULL, err)))
+        return status;
+      p->rereleased++;
+      view = adem_world_get_view(w);
+    }
+  }
+
+  /* The bed's top: the highest surface point of a sphere touching anything. */
+  if (grow_scratch(dep, view.n))
+    return adem_error_set(err, ADEM_ENOMEM, "out of memory in the deposition check");
+  adem_world_get_coordination(w, dep->coordination, dep->wall_contact);
+  for (i = 0; i < view.n; i++)
+    if (dep->coordination[i] > 0 || dep->wall_contact[i] > 0)
+      top = fmax(top, view.x[2][i] + view.r[i] - wd->z_wall);
+  p->bed_top = top;
+  if (top + dep->def.top_gap > p->z_in) {
+    p->z_in = top + dep->def.top_gap;
+    p->z_in_moves++;
+  }
+
+  /* Rest: only once everything is released. */
+  if (p->released == dep->def.N) {
+    double quiet_since = fmax(p->last_event_time, dep->last_release_time);
+    if (now - quiet_since >= dep->def.rest_window) {
+      p->end = ADEM_DEPOSIT_AT_REST_QUIET;
+    } else {
+      adem_world_energy e = adem_world_get_energy(w);
+      if (e.kinetic_trans + e.kinetic_rot < dep->kinetic_threshold)
+        p->end = ADEM_DEPOSIT_AT_REST_ENERGY;
+    }
+  }
+  if (p->end == ADEM_DEPOSIT_RUNNING && now >= dep->def.time_limit)
+    p->end = ADEM_DEPOSIT_TIME_LIMIT;
+  return ADEM_OK;
+}
+
+adem_status adem_deposit_advance(adem_deposit *dep, size_t max_steps,
+                                 adem_error *err)
+{
+  adem_world *w = dep->world;
+  const double dt = adem_world_dt(w);
+  adem_status status;
+  size_t done = 0;
+
+  while (done < max_steps && dep->progress.end == ADEM_DEPOSIT_RUNNING) {
+    size_t slice = CHECK_STEPS - adem_world_steps(w) % CHECK_STEPS;
+    /* Release everything that is due now. */
+    while (dep->progress.released < dep->def.N &&
+           (double)dep->progress.released * dep->def.release_interval <=
+               adem_world_time(w) + 0.5 * dt) {
+      if ((status = release(dep, err)))
+        return status;
+    }
+    if (dep->progress.released < dep->def.N) {
+      double until = (double)dep->progress.released * dep->def.release_interval -
+                     adem_world_time(w);
+      size_t steps_to_release = (size_t)ceil(until / dt - 0.5);
+      if (steps_to_release < 1)
+        steps_to_release = 1;
+      if (steps_to_release < slice)
+        slice = steps_to_release;
+    }
+    if (slice > max_steps - done)
+      slice = max_steps - done;
+    if ((status = adem_integrate_run(w, slice, err)))
+      return status;
+    done += slice;
+    if (adem_world_steps(w) % CHECK_STEPS == 0 && (status = check(dep, err)))
+      return status;
+    dep->progress.time = adem_world_time(w);
+  }
+  return adem_error_clear(err);
+}

@@ -1,0 +1,192 @@
+/*
+ * test_deposit.c -- the deposition protocol (physics.md 8) on a small,
+ * fast case, its validation, and its reproducibility.  The full Table S2
+ * runs are benchmarks (bench/table_s2) and the 'slow' suite.
+ */
+#include <math.h>
+#include <string.h>
+
+#include <adem/adem.h>
+
+#include "testutil.h"
+
+/* N = 150 spheres from H = 40 um: a few seconds. */
+static void small_case(adem_world_def *w, adem_deposit_def *d)
+{
+  *w = adem_world_def_default();
+  *d = adem_deposit_def_default();
+  d->N = 150;
+  d->H = 40e-6;
+}
+
+static adem_deposit *run_small(int threads, unsigned long seed, size_t N, double H)
+{
+  adem_world_def w;
+  adem_deposit_def d;
+  adem_deposit *dep;
+  adem_error err;
+  small_case(&w, &d);
+  d.N = N;
+  d.H = H;
+  w.threads = threads;
+  d.seed = seed;
+  dep = adem_deposit_alloc(&w, &d, &err);
+  ck_assert_msg(dep != NULL, "%s", err.message);
+  while (adem_deposit_get_progress(dep).end == ADEM_DEPOSIT_RUNNING)
+    ck_assert_int_eq(adem_deposit_advance(dep, 50000, &err), ADEM_OK);
+  return dep;
+}
+
+START_TEST(test_small_deposition)
+{
+  adem_deposit *dep = run_small(0, 2385, 150, 40e-6);
+  const adem_world *w = adem_deposit_world_const(dep);
+  adem_deposit_progress p = adem_deposit_get_progress(dep);
+  adem_world_view view = adem_world_get_view(w);
+  adem_world_contact *contacts;
+  size_t *ci, *cj, n_c, k;
+  adem_packing_box box = { 20e-6, 20e-6, 0.0 };
+  adem_packing_slab slab;
+  adem_packing_contacts list;
+  adem_packing_coordination_stats zs;
+  double phi;
+  adem_error err;
+
+  /* it ended by the rest rule, with every sphere released and present */
+  ck_assert_msg(p.end == ADEM_DEPOSIT_AT_REST_QUIET || p.end == ADEM_DEPOSIT_AT_REST_ENERGY,
+                "ended: %s", adem_deposit_end_name(p.end));
+  ck_assert_uint_eq(p.released, 150);
+  ck_assert_uint_eq(view.n, 150);
+  for (k = 0; k < view.n; k++) {
+    ck_assert(isfinite(view.x[0][k]) && isfinite(view.x[1][k]) && isfinite(view.x[2][k]));
+    ck_assert(view.x[0][k] >= 0 && view.x[0][k] < 20e-6);
+    ck_assert(view.x[2][k] >= 0.9e-6 && view.x[2][k] < p.z_in);
+  }
+  /* every sphere rests on something: the bed, not a cloud */
+  {
+    size_t pp[150], wall[150];
+    adem_world_get_coordination(w, pp, wall);
+    for (k = 0; k < view.n; k++)
+      ck_assert_msg(pp[k] + wall[k] > 0, "sphere %zu touches nothing (z = %g)", k,
+                    view.x[2][k]);
+  }
+  /* phi and Z in the range of an adhesive loose packing (physics.md 10:
+     well below random loose packing, 0.55, and Z near 2-3 in the bulk) */
+  n_c = adem_world_get_contacts(w, NULL, 0);
+  contacts = malloc(n_c * sizeof *contacts);
+  ci = malloc(n_c * sizeof *ci);
+  cj = malloc(n_c * sizeof *cj);
+  adem_world_get_contacts(w, contacts, n_c);
+  for (k = 0; k < n_c; k++) {
+    ci[k] = contacts[k].i;
+    cj[k] = contacts[k].j;
+  }
+  list.n_contacts = n_c;
+  list.i = ci;
+  list.j = cj;
+  list.F_n = NULL;
+  ck_assert_int_eq(adem_packing_default_slab(view.n, view.x[2], view.r, &box, 1e-6,
+                                             NULL, &slab, &err), ADEM_OK);
+  ck_assert_int_eq(adem_packing_slab_volume_fraction(view.n, view.x[2], view.r, &box,
+                                                     &slab, &phi, &err), ADEM_OK);
+  ck_assert_int_eq(adem_packing_coordination(view.n, view.x[2], &slab, &list, NULL,
+                                             NULL, 0, &zs, &err), ADEM_OK);
+  ck_assert_msg(phi > 0.05 && phi < 0.35, "phi = %g", phi);
+  ck_assert_msg(zs.Z >= 1.8 && zs.Z <= 3.2, "Z = %g", zs.Z);
+  free(contacts);
+  free(ci);
+  free(cj);
+  adem_deposit_free(dep);
+}
+END_TEST
+
+START_TEST(test_reproducible_and_thread_independent)
+{
+  /* 80 spheres, enough for the threaded loops (>= 64 items) to run threaded */
+  adem_deposit *a = run_small(1, 917, 80, 25e-6), *b = run_small(2, 917, 80, 25e-6);
+  adem_world_view va = adem_world_get_view(adem_deposit_world_const(a));
+  adem_world_view vb = adem_world_get_view(adem_deposit_world_const(b));
+  int c;
+  ck_assert_uint_eq(va.n, vb.n);
+  ck_assert_uint_eq(adem_world_steps(adem_deposit_world_const(a)),
+                    adem_world_steps(adem_deposit_world_const(b)));
+  for (c = 0; c < 3; c++) {
+    ck_assert(memcmp(va.x[c], vb.x[c], va.n * sizeof(double)) == 0);
+    ck_assert(memcmp(va.omega[c], vb.omega[c], va.n * sizeof(double)) == 0);
+  }
+  adem_deposit_free(a);
+  adem_deposit_free(b);
+}
+END_TEST
+
+START_TEST(test_validation)
+{
+  adem_world_def w;
+  adem_deposit_def d;
+  adem_error err;
+
+  small_case(&w, &d);
+  d.N = 0;
+  ck_assert_ptr_null(adem_deposit_alloc(&w, &d, &err));
+  ck_assert_ptr_nonnull(strstr(err.message, "N = 0"));
+
+  small_case(&w, &d);
+  d.r_p = 2e-6;   /* the world's radius range is 1 um */
+  ck_assert_int_eq(adem_deposit_def_validate(&d, &w, &err), ADEM_EINVAL);
+  ck_assert_ptr_nonnull(strstr(err.message, "r_p = 2e-06"));
+
+  small_case(&w, &d);
+  d.U0 = -0.5;
+  ck_assert_int_eq(adem_deposit_def_validate(&d, &w, &err), ADEM_EINVAL);
+  ck_assert_ptr_nonnull(strstr(err.message, "U0 = -0.5"));
+
+  small_case(&w, &d);
+  d.N = 200000;   /* cannot fit below H = 40 um in a 20 um box */
+  ck_assert_int_eq(adem_deposit_def_validate(&d, &w, &err), ADEM_EINVAL);
+  ck_assert_ptr_nonnull(strstr(err.message, "cannot fit"));
+
+  small_case(&w, &d);
+  w.wall = 0;
+  ck_assert_int_eq(adem_deposit_def_validate(&d, &w, &err), ADEM_EINVAL);
+  ck_assert_ptr_nonnull(strstr(err.message, "wall = 0"));
+
+  small_case(&w, &d);
+  d.rest_energy_fraction = NAN;
+  ck_assert_int_eq(adem_deposit_def_validate(&d, &w, &err), ADEM_EINVAL);
+  ck_assert_ptr_nonnull(strstr(err.message, "rest_energy_fraction = nan"));
+
+  small_case(&w, &d);
+  d.H = 1.5e-6;
+  ck_assert_int_eq(adem_deposit_def_validate(&d, &w, &err), ADEM_EINVAL);
+  ck_assert_ptr_nonnull(strstr(err.message, "too low"));
+}
+END_TEST
+
+START_TEST(test_resolve_and_adhesion_number)
+{
+  adem_world_def w = adem_world_def_default();
+  adem_deposit_def d = adem_deposit_def_default();
+  ck_assert_int_eq(adem_deposit_def_resolve(&d, &w, NULL), ADEM_OK);
+  ck_assert_rel(d.H, 80e-6, 1e-15);                 /* 4 L */
+  ck_assert_rel(d.release_interval, 80e-6 / 0.5 / 50, 1e-15);
+  ck_assert_rel(d.top_gap, 4e-6, 1e-15);
+  ck_assert_rel(d.rest_window, 15e-6, 0.01);         /* physics.md 8: 15 us */
+  /* Table S2: Ad = 0.030 / (2 2500 0.25 1e-6) = 24 */
+  ck_assert_rel(adem_deposit_adhesion_number(&w, &d), 24.0, 1e-12);
+}
+END_TEST
+
+static Suite *deposit_suite(void)
+{
+  Suite *s = suite_create("deposit");
+  TCase *tc = tcase_create("core");
+  tcase_set_timeout(tc, 240);
+  tcase_add_test(tc, test_validation);
+  tcase_add_test(tc, test_resolve_and_adhesion_number);
+  tcase_add_test(tc, test_small_deposition);
+  tcase_add_test(tc, test_reproducible_and_thread_independent);
+  suite_add_tcase(s, tc);
+  return s;
+}
+
+ADEM_TEST_MAIN(deposit_suite)

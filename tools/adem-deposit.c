@@ -1,0 +1,641 @@
+/*
+ * adem-deposit -- build an adhesive packing by deposition (physics.md 8),
+ * measure it (physics.md 9), and write it to HDF5 with an XDMF sidecar.
+ *
+ * With no arguments it runs the Table S2 case: N = 1000 spheres of
+ * r_p = 1 um, U0 = 0.5 m/s, w = 30 mJ/m^2, L = 20 r_p, H = 4 L.  Every
+ * parameter can be set in a configuration file (-c FILE) and overridden on
+ * the command line as key=value; --print-config prints the resolved
+ * configuration in the file format, so any run can be repeated exactly.
+ *
+ * The order of work is chosen so that nothing is lost: every argument is
+ * parsed and the whole run validated (the library refuses impossible
+ * combinations), then the output location is checked, and only then does
+ * the simulation start.  Results are written to temporary names and
+ * renamed when complete.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <getopt.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <hdf5.h>
+
+#include <adem/adem.h>
+
+#include "cli.h"
+#include "config.h"
+#include "h5out.h"
+
+/* P(Z) is reported for Z = 0 ... Z_BINS - 2, and Z >= Z_BINS - 1 together. */
+#define Z_BINS 13
+
+typedef struct {
+  int print_config, quiet, json;
+} options;
+
+static volatile sig_atomic_t interrupted = 0;
+
+static void on_signal(int sig)
+{
+  interrupted = sig;
+}
+
+static void print_help(void)
+{
+  printf(
+    "Usage: adem-deposit [options] [key=value ...]\n"
+    "\n"
+    "Builds a packing of adhesive spheres by deposition (physics.md 8): N\n"
+    "spheres released one by one at random (x, y) at height H above a\n"
+    "substrate with speed U0, until the bed is at rest.  Then measures the\n"
+    "volume fraction phi and coordination number Z of the bulk slab\n"
+    "(physics.md 9) and writes everything to an HDF5 file with an XDMF\n"
+    "sidecar (open the .xdmf in ParaView).\n"
+    "\n"
+    "With no arguments: the Table S2 case (N = 1000, r_p = 1 um, U0 = 0.5 m/s,\n"
+    "w = 30 mJ/m^2, L = 20 r_p, H = 4 L), output adem-deposit.h5.\n"
+    "\n"
+    "Options:\n"
+    "  -c, --config FILE   read 'key = value' lines from FILE (# comments);\n"
+    "                      key=value arguments override it\n"
+    "  -o, --output FILE   the HDF5 result (same as output=FILE)\n"
+    "      --print-config  print the resolved configuration (every key) in\n"
+    "                      the file format and exit without running\n"
+    "      --help-config   list every key with unit, default and meaning\n"
+    "      --json          print the summary as JSON on stdout\n"
+    "  -q, --quiet         no progress line (it is shown only on a terminal)\n"
+    "  -h, --help          this help\n"
+    "  -V, --version       the version\n"
+    "\n"
+    "Examples:\n"
+    "  adem-deposit                                # Table S2, L = 20 r_p\n"
+    "  adem-deposit L=40e-6 seed=2 -o l40.h5       # Table S2, L = 40 r_p\n"
+    "  adem-deposit U0=10 -o fast.h5               # a dense packing\n"
+    "  adem-deposit --print-config > run.cfg; adem-deposit -c run.cfg\n"
+    "\n"
+    "Exit status: 0 done; 1 the run or the output failed (no output file is\n"
+    "left behind); 2 bad command line or configuration (nothing was run).\n");
+}
+
+/* ---------------------------------------------------------------- */
+/* Progress                                                         */
+/* ---------------------------------------------------------------- */
+
+static double wall_clock(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void print_progress(const adem_deposit *dep, double elapsed)
+{
+  adem_deposit_progress p = adem_deposit_get_progress(dep);
+  const adem_deposit_def *d = adem_deposit_get_def(dep);
+  adem_world_stats s = adem_world_get_stats(adem_deposit_world_const(dep));
+  double expected = (double)d->N * d->release_interval + d->H / d->U0;
+  double eta = p.time > 0 ? elapsed * (expected / p.time - 1.0) : 0;
+  fprintf(stderr, "\r  released %lu/%lu  t = %.3e s  contacts %lu  wall %.0f s"
+                  "  ETA %.0f s   ",
+          (unsigned long)p.released, (unsigned long)d->N, p.time,
+          (unsigned long)(s.contacts + s.wall_contacts), elapsed,
+          eta > 0 ? eta : 0);
+  fflush(stderr);
+}
+
+/* ---------------------------------------------------------------- */
+/* Analysis                                                         */
+/* ---------------------------------------------------------------- */
+
+typedef struct {
+  size_t n_contacts;             /* all contacts in contact, wall included */
+  size_t *ci, *cj;
+  double *F_n, *delta;
+  size_t *Z_each;                /* per particle */
+  size_t Z_hist[Z_BINS];
+  adem_packing_slab slab;
+  double phi;
+  adem_packing_coordination_stats zstats;
+  int slab_ok;                   /* 0: the bed is too thin for a bulk slab */
+  char slab_note[ADEM_ERROR_MESSAGE_SIZE];
+} analysis;
+
+static void analysis_free(analysis *a)
+{
+  free(a->ci);
+  free(a->cj);
+  free(a->F_n);
+  free(a->delta);
+  free(a->Z_each);
+}
+
+static int analyse(const adem_world *w, const run_config *cfg, analysis *a)
+{
+  adem_world_view view = adem_world_get_view(w);
+  const adem_world_def *wd = adem_world_get_def(w);
+  adem_packing_box box;
+  adem_packing_contacts contacts;
+  adem_world_contact *list;
+  adem_error err;
+  size_t k;
+  adem_status status;
+
+  memset(a, 0, sizeof *a);
+  a->n_contacts = adem_world_get_contacts(w, NULL, 0);
+  list = malloc((a->n_contacts + 1) * sizeof *list);
+  a->ci = malloc((a->n_contacts + 1) * sizeof *a->ci);
+  a->cj = malloc((a->n_contacts + 1) * sizeof *a->cj);
+  a->F_n = malloc((a->n_contacts + 1) * sizeof *a->F_n);
+  a->delta = malloc((a->n_contacts + 1) * sizeof *a->delta);
+  a->Z_each = malloc((view.n + 1) * sizeof *a->Z_each);
+  if (!list || !a->ci || !a->cj || !a->F_n || !a->delta || !a->Z_each) {
+    free(list);
+    cli_error("out of memory analysing the packing");
+    return CLI_EXIT_FAILURE;
+  }
+  adem_world_get_contacts(w, list, a->n_contacts);
+  for (k = 0; k < a->n_contacts; k++) {
+    a->ci[k] = list[k].i;
+    a->cj[k] = list[k].j;    /* ADEM_WORLD_WALL == ADEM_PACKING_WALL */
+    a->F_n[k] = list[k].F_n;
+    a->delta[k] = list[k].delta;
+  }
+  free(list);
+
+  box.L_x = wd->L_x;
+  box.L_y = wd->L_y;
+  box.z_wall = wd->z_wall;
+  contacts.n_contacts = a->n_contacts;
+  contacts.i = a->ci;
+  contacts.j = a->cj;
+  contacts.F_n = a->F_n;
+  /* Z of every particle, for the output. */
+  adem_packing_coordination(view.n, view.x[2], NULL, &contacts, a->Z_each, NULL,
+                            0, NULL, NULL);
+  status = adem_packing_default_slab(view.n, view.x[2], view.r, &box,
+                                     cfg->deposit.r_p, NULL, &a->slab, &err);
+  if (status == ADEM_OK)
+    status = adem_packing_slab_volume_fraction(view.n, view.x[2], view.r, &box,
+                                               &a->slab, &a->phi, &err);
+  if (status == ADEM_OK)
+    status = adem_packing_coordination(view.n, view.x[2], &a->slab, &contacts,
+                                       NULL, a->Z_hist, Z_BINS, &a->zstats, &err);
+  a->slab_ok = status == ADEM_OK;
+  if (!a->slab_ok)
+    snprintf(a->slab_note, sizeof a->slab_note, "%s", err.message);
+  return 0;
+}
+
+/* ---------------------------------------------------------------- */
+/* Output                                                           */
+/* ---------------------------------------------------------------- */
+
+typedef struct {
+  size_t steps;
+  double time;
+  size_t n;
+  double *x;        /* n x 3 */
+} snapshot;
+
+typedef struct {
+  snapshot *items;
+  size_t count, cap;
+} snapshots;
+
+static int take_snapshot(snapshots *s, const adem_world *w)
+{
+  adem_world_view view = adem_world_get_view(w);
+  snapshot *sn;
+  size_t i;
+  if (s->count == s->cap) {
+    size_t cap = s->cap ? 2 * s->cap : 16;
+    snapshot *items = realloc(s->items, cap * sizeof *items);
+    if (items == NULL)
+      return -1;
+    s->items = items;
+    s->cap = cap;
+  }
+  sn = &s->items[s->count];
+  sn->x = malloc((3 * view.n + 1) * sizeof(double));
+  if (sn->x == NULL)
+    return -1;
+  for (i = 0; i < view.n; i++) {
+    sn->x[3 * i] = view.x[0][i];
+    sn->x[3 * i + 1] = view.x[1][i];
+    sn->x[3 * i + 2] = view.x[2][i];
+  }
+  sn->n = view.n;
+  sn->steps = adem_world_steps(w);
+  sn->time = adem_world_time(w);
+  s->count++;
+  return 0;
+}
+
+static void snapshots_free(snapshots *s)
+{
+  size_t k;
+  for (k = 0; k < s->count; k++)
+    free(s->items[k].x);
+  free(s->items);
+}
+
+/* The configuration as one text attribute: the --print-config text. */
+static char *config_text(const run_config *cfg)
+{
+  char *text = NULL;
+  size_t size = 0;
+  FILE *fp = open_memstream(&text, &size);
+  if (fp == NULL)
+    return NULL;
+  config_print(cfg, fp);
+  fclose(fp);
+  return text;
+}
+
+/* Interleaves three SoA arrays into n x 3 rows. */
+static double *rows3(const double *const a[3], size_t n)
+{
+  double *out = malloc((3 * n + 1) * sizeof *out);
+  size_t i;
+  if (out == NULL)
+    return NULL;
+  for (i = 0; i < n; i++) {
+    out[3 * i] = a[0][i];
+    out[3 * i + 1] = a[1][i];
+    out[3 * i + 2] = a[2][i];
+  }
+  return out;
+}
+
+static unsigned long long *to_u64(const size_t *a, size_t n)
+{
+  unsigned long long *out = malloc((n + 1) * sizeof *out);
+  size_t i;
+  if (out == NULL)
+    return NULL;
+  for (i = 0; i < n; i++)
+    out[i] = (unsigned long long)a[i];
+  return out;
+}
+
+static int write_result(const char *path, const run_config *cfg,
+                        const adem_deposit *dep, const analysis *a,
+                        const snapshots *snaps, double wall_time)
+{
+  const adem_world *w = adem_deposit_world_const(dep);
+  adem_world_view view = adem_world_get_view(w);
+  adem_deposit_progress p = adem_deposit_get_progress(dep);
+  hid_t file = h5out_create(), g;
+  double *x = rows3(view.x, view.n), *v = rows3(view.v, view.n),
+         *om = rows3(view.omega, view.n);
+  unsigned long long *Z = to_u64(a->Z_each, view.n), *ci = to_u64(a->ci, a->n_contacts),
+                     *cj = to_u64(a->cj, a->n_contacts);
+  char *text = config_text(cfg);
+  int failed = file < 0 || !x || !v || !om || !Z || !ci || !cj || !text;
+  size_t k;
+
+  if (!failed) {
+    failed = h5out_attr_text(file, "creator", "adem-deposit") ||
+             h5out_attr_text(file, "adem_version", adem_version()) ||
+             h5out_attr_text(file, "configuration", text) ||
+             h5out_attr_text(file, "end", adem_deposit_end_name(p.end)) ||
+             h5out_attr_double(file, "time", p.time) ||
+             h5out_attr_u64(file, "steps", adem_world_steps(w)) ||
+             h5out_attr_double(file, "dt", adem_world_dt(w)) ||
+             h5out_attr_u64(file, "seed", cfg->deposit.seed) ||
+             h5out_attr_u64(file, "threads", (unsigned long long)cfg->world.threads) ||
+             h5out_attr_u64(file, "rereleased", p.rereleased) ||
+             h5out_attr_double(file, "wall_time", wall_time) ||
+             h5out_attr_double(file, "Ad", adem_deposit_adhesion_number(&cfg->world,
+                                                                         &cfg->deposit));
+  }
+  if (!failed && (g = h5out_group(file, "particles")) >= 0) {
+    failed = h5out_doubles(g, "position", x, view.n, 3, "m", "centres; x, y "
+                           "wrapped into [0, L)") ||
+             h5out_doubles(g, "velocity", v, view.n, 3, "m/s", NULL) ||
+             h5out_doubles(g, "angular_velocity", om, view.n, 3, "rad/s", NULL) ||
+             h5out_doubles(g, "radius", view.r, view.n, 1, "m", NULL) ||
+             h5out_u64s(g, "coordination", Z, view.n, 1, "particle-particle "
+                        "contacts in contact (tensile necks included)");
+    H5Gclose(g);
+  } else {
+    failed = 1;
+  }
+  if (!failed && (g = h5out_group(file, "contacts")) >= 0) {
+    double *in_contact = malloc((a->n_contacts + 1) * sizeof *in_contact);
+    for (k = 0; in_contact && k < a->n_contacts; k++)
+      in_contact[k] = 1;
+    failed = !in_contact ||
+             h5out_u64s(g, "i", ci, a->n_contacts, 1, "first particle") ||
+             h5out_u64s(g, "j", cj, a->n_contacts, 1, "second particle; "
+                        "18446744073709551615 (2^64 - 1) for the substrate wall") ||
+             h5out_doubles(g, "overlap", a->delta, a->n_contacts, 1, "m",
+                           "delta = r_i + r_j - distance (< 0: a neck in tension)") ||
+             h5out_doubles(g, "normal_force", a->F_n, a->n_contacts, 1, "N",
+                           "> 0 repulsive, elastic + damping") ||
+             h5out_doubles(g, "in_contact", in_contact, a->n_contacts, 1, NULL,
+                           "1: the model holds the pair in contact (the list "
+                           "holds only such pairs)");
+    free(in_contact);
+    H5Gclose(g);
+  } else {
+    failed = 1;
+  }
+  if (!failed && (g = h5out_group(file, "analysis")) >= 0) {
+    unsigned long long hist[Z_BINS];
+    for (k = 0; k < Z_BINS; k++)
+      hist[k] = a->Z_hist[k];
+    failed = h5out_attr_double(g, "slab_z_lo", a->slab.z_lo) ||
+             h5out_attr_double(g, "slab_z_hi", a->slab.z_hi) ||
+             h5out_attr_double(g, "phi", a->slab_ok ? a->phi : NAN) ||
+             h5out_attr_double(g, "Z", a->slab_ok ? a->zstats.Z : NAN) ||
+             h5out_u64s(g, "P_Z_counts", hist, Z_BINS, 1, "particles in the slab "
+                        "with Z = 0, 1, ...; the last entry counts Z >= 12");
+    H5Gclose(g);
+  } else {
+    failed = 1;
+  }
+  for (k = 0; !failed && k < snaps->count; k++) {
+    char name[64];
+    if (k == 0 && (g = h5out_group(file, "snapshots")) >= 0)
+      H5Gclose(g);
+    snprintf(name, sizeof name, "snapshots/%06lu", (unsigned long)k);
+    failed = (g = h5out_group(file, name)) < 0;
+    if (!failed) {
+      failed = h5out_attr_u64(g, "step", snaps->items[k].steps) ||
+               h5out_attr_double(g, "time", snaps->items[k].time) ||
+               h5out_doubles(g, "position", snaps->items[k].x, snaps->items[k].n,
+                             3, "m", NULL);
+      H5Gclose(g);
+    }
+  }
+  free(x);
+  free(v);
+  free(om);
+  free(Z);
+  free(ci);
+  free(cj);
+  free(text);
+  return h5out_commit(file, failed, "output", path);
+}
+
+/* "dir/name.h5" -> "dir/name.xdmf"; and the HDF5 file's base name. */
+static void sidecar_path(const char *h5, char *xdmf, size_t size)
+{
+  const char *dot = strrchr(h5, '.'), *slash = strrchr(h5, '/');
+  size_t stem = (dot && (!slash || dot > slash)) ? (size_t)(dot - h5) : strlen(h5);
+  snprintf(xdmf, size, "%.*s.xdmf", (int)stem, h5);
+}
+
+static int write_xdmf(const char *h5, size_t n)
+{
+  char path[CONFIG_PATH_MAX + 8];
+  const char *slash = strrchr(h5, '/'), *base = slash ? slash + 1 : h5;
+  cli_atomic out;
+  int status;
+  sidecar_path(h5, path, sizeof path);
+  if ((status = cli_atomic_open(&out, "output", path)) != 0)
+    return status;
+  fprintf(out.fp,
+    "<?xml version=\"1.0\" ?>\n"
+    "<!-- written by adem-deposit: the particles of %s as points -->\n"
+    "<Xdmf Version=\"3.0\">\n"
+    "  <Domain>\n"
+    "    <Grid Name=\"particles\" GridType=\"Uniform\">\n"
+    "      <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%lu\"/>\n"
+    "      <Geometry GeometryType=\"XYZ\">\n"
+    "        <DataItem Dimensions=\"%lu 3\" NumberType=\"Float\" Precision=\"8\" "
+    "Format=\"HDF\">%s:/particles/position</DataItem>\n"
+    "      </Geometry>\n"
+    "      <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+    "        <DataItem Dimensions=\"%lu\" NumberType=\"Float\" Precision=\"8\" "
+    "Format=\"HDF\">%s:/particles/radius</DataItem>\n"
+    "      </Attribute>\n"
+    "      <Attribute Name=\"coordination\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+    "        <DataItem Dimensions=\"%lu\" NumberType=\"UInt\" Precision=\"8\" "
+    "Format=\"HDF\">%s:/particles/coordination</DataItem>\n"
+    "      </Attribute>\n"
+    "      <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n"
+    "        <DataItem Dimensions=\"%lu 3\" NumberType=\"Float\" Precision=\"8\" "
+    "Format=\"HDF\">%s:/particles/velocity</DataItem>\n"
+    "      </Attribute>\n"
+    "    </Grid>\n"
+    "  </Domain>\n"
+    "</Xdmf>\n",
+    base, (unsigned long)n, (unsigned long)n, base, (unsigned long)n, base,
+    (unsigned long)n, base, (unsigned long)n, base);
+  return cli_atomic_commit(&out);
+}
+
+/* ---------------------------------------------------------------- */
+/* The summary                                                      */
+/* ---------------------------------------------------------------- */
+
+static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *dep,
+                          const analysis *a, double wall_time, double psteps,
+                          const char *path, int json)
+{
+  const adem_world *w = adem_deposit_world_const(dep);
+  adem_deposit_progress p = adem_deposit_get_progress(dep);
+  adem_world_stats s = adem_world_get_stats(w);
+  double Ad = adem_deposit_adhesion_number(&cfg->world, &cfg->deposit);
+  size_t k;
+  if (json) {
+    fprintf(out, "{\n  \"adem_version\": \"%s\",\n  \"output\": \"%s\",\n",
+            adem_version(), path);
+    fprintf(out, "  \"N\": %lu,\n  \"Ad\": %.6g,\n  \"dt\": %.6g,\n  \"steps\": %lu,\n",
+            (unsigned long)cfg->deposit.N, Ad, adem_world_dt(w),
+            (unsigned long)adem_world_steps(w));
+    fprintf(out, "  \"time\": %.6g,\n  \"end\": \"%s\",\n", p.time,
+            adem_deposit_end_name(p.end));
+    if (a->slab_ok) {
+      fprintf(out, "  \"slab\": [%.6g, %.6g],\n  \"phi\": %.6g,\n  \"Z\": %.6g,\n",
+              a->slab.z_lo, a->slab.z_hi, a->phi, a->zstats.Z);
+      fprintf(out, "  \"n_in_slab\": %lu,\n  \"P_Z\": [", (unsigned long)a->zstats.n_in_slab);
+      for (k = 0; k < Z_BINS; k++)
+        fprintf(out, "%s%.6g", k ? ", " : "",
+                (double)a->Z_hist[k] / (double)a->zstats.n_in_slab);
+      fprintf(out, "],\n");
+    } else {
+      fprintf(out, "  \"phi\": null,\n  \"Z\": null,\n  \"slab_note\": \"%s\",\n",
+              a->slab_note);
+    }
+    fprintf(out, "  \"contacts\": %lu,\n  \"wall_contacts\": %lu,\n",
+            (unsigned long)s.contacts, (unsigned long)s.wall_contacts);
+    fprintf(out, "  \"rereleased\": %lu,\n  \"z_in_moves\": %lu,\n  \"z_in\": %.6g,\n",
+            (unsigned long)p.rereleased, (unsigned long)p.z_in_moves, p.z_in);
+    fprintf(out, "  \"wall_time\": %.3f,\n  \"particle_steps_per_second\": %.4g,\n",
+            wall_time, psteps / wall_time);
+    fprintf(out, "  \"threads\": %d\n}\n", cfg->world.threads);
+    return;
+  }
+  fprintf(out, "adem-deposit %s: %lu spheres, r_p = %g m, U0 = %g m/s, w = %g J/m^2, "
+               "L = %g m\n", adem_version(), (unsigned long)cfg->deposit.N,
+          cfg->deposit.r_p, cfg->deposit.U0, cfg->world.model.w, cfg->L);
+  fprintf(out, "  Ad = w / (2 rho U0^2 r_p)   %.4g\n", Ad);
+  fprintf(out, "  dt                          %.4g s  (%lu steps, %.4g s simulated)\n",
+          adem_world_dt(w), (unsigned long)adem_world_steps(w), p.time);
+  fprintf(out, "  ended                       %s\n", adem_deposit_end_name(p.end));
+  if (a->slab_ok) {
+    fprintf(out, "  bulk slab                   %.4g m <= z <= %.4g m (%lu particles)\n",
+            a->slab.z_lo, a->slab.z_hi, (unsigned long)a->zstats.n_in_slab);
+    fprintf(out, "  volume fraction phi         %.4f\n", a->phi);
+    fprintf(out, "  coordination number Z       %.4f\n", a->zstats.Z);
+    fprintf(out, "  P(Z)                       ");
+    for (k = 0; k < 8; k++)
+      fprintf(out, " %lu:%.3f", (unsigned long)k,
+              (double)a->Z_hist[k] / (double)a->zstats.n_in_slab);
+    fprintf(out, "\n");
+  } else {
+    fprintf(out, "  phi, Z                      not measured: %s\n", a->slab_note);
+  }
+  fprintf(out, "  contacts                    %lu particle-particle, %lu with the wall\n",
+          (unsigned long)s.contacts, (unsigned long)s.wall_contacts);
+  fprintf(out, "  re-released                 %lu (z_in moved up %lu times, now %.4g m)\n",
+          (unsigned long)p.rereleased, (unsigned long)p.z_in_moves, p.z_in);
+  fprintf(out, "  wall time                   %.1f s, %.3g particle-steps/s, %d thread(s)\n",
+          wall_time, psteps / wall_time, cfg->world.threads);
+  fprintf(out, "  output                      %s\n", path);
+}
+
+/* ---------------------------------------------------------------- */
+/* main                                                             */
+/* ---------------------------------------------------------------- */
+
+static int parse_options(int argc, char **argv, run_config *cfg, options *o)
+{
+  static const struct option long_options[] = {
+    { "config", required_argument, NULL, 'c' },
+    { "output", required_argument, NULL, 'o' },
+    { "print-config", no_argument, NULL, 'P' },
+    { "help-config", no_argument, NULL, 'K' },
+    { "json", no_argument, NULL, 'J' },
+    { "quiet", no_argument, NULL, 'q' },
+    { "help", no_argument, NULL, 'h' },
+    { "version", no_argument, NULL, 'V' },
+    { NULL, 0, NULL, 0 }
+  };
+  const char *config_file = NULL, *output = NULL;
+  int c, status, i;
+  opterr = 0;
+  while ((c = getopt_long(argc, argv, ":c:o:qhV", long_options, NULL)) != -1) {
+    switch (c) {
+    case 'c': config_file = optarg; break;
+    case 'o': output = optarg; break;
+    case 'P': o->print_config = 1; break;
+    case 'K': config_print_help(stdout); exit(CLI_EXIT_OK);
+    case 'J': o->json = 1; break;
+    case 'q': o->quiet = 1; break;
+    case 'h': print_help(); exit(CLI_EXIT_OK);
+    case 'V': printf("adem-deposit (adem) %s\n", adem_version()); exit(CLI_EXIT_OK);
+    case ':':
+      cli_error("%s: missing argument (see --help)", argv[optind - 1]);
+      return CLI_EXIT_USAGE;
+    default:
+      cli_error("%s: unknown option (see --help)", argv[optind - 1]);
+      return CLI_EXIT_USAGE;
+    }
+  }
+  if (config_file && (status = config_read_file(cfg, config_file)) != 0)
+    return status;
+  for (i = optind; i < argc; i++)
+    if ((status = config_set_argument(cfg, argv[i])) != 0)
+      return status;
+  if (output && (status = config_set(cfg, "output", output, "--output")) != 0)
+    return status;
+  return config_resolve(cfg);
+}
+
+int main(int argc, char **argv)
+{
+  run_config cfg = config_default();
+  options o = { 0, 0, 0 };
+  adem_deposit *dep;
+  adem_error err;
+  analysis a;
+  snapshots snaps = { NULL, 0, 0 };
+  double t0, last_print = 0, psteps = 0, wall_time;
+  int status, progress;
+  char xdmf[CONFIG_PATH_MAX + 8];
+
+  cli_set_program("adem-deposit");
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  if ((status = parse_options(argc, argv, &cfg, &o)) != 0)
+    return status;
+  if (o.print_config) {
+    config_print(&cfg, stdout);
+    return CLI_EXIT_OK;
+  }
+  sidecar_path(cfg.output, xdmf, sizeof xdmf);
+  if ((status = cli_check_writable("output", cfg.output)) != 0 ||
+      (status = cli_check_writable("output (XDMF sidecar)", xdmf)) != 0)
+    return status;
+
+  dep = adem_deposit_alloc(&cfg.world, &cfg.deposit, &err);
+  if (dep == NULL) {
+    cli_error("%s", err.message);
+    return CLI_EXIT_FAILURE;
+  }
+  signal(SIGINT, on_signal);
+  signal(SIGTERM, on_signal);
+  progress = !o.quiet && isatty(STDERR_FILENO);
+  t0 = wall_clock();
+  while (adem_deposit_get_progress(dep).end == ADEM_DEPOSIT_RUNNING) {
+    adem_world *w = adem_deposit_world(dep);
+    size_t before = adem_world_steps(w), budget = 10000;
+    double now;
+    if (cfg.snapshot_every > 0)
+      budget = cfg.snapshot_every - before % cfg.snapshot_every;
+    if (adem_deposit_advance(dep, budget, &err)) {
+      cli_error("the run failed at step %lu (t = %g s): %s",
+                (unsigned long)adem_world_steps(w), adem_world_time(w), err.message);
+      adem_deposit_free(dep);
+      snapshots_free(&snaps);
+      return CLI_EXIT_FAILURE;
+    }
+    psteps += (double)(adem_world_steps(w) - before) * (double)adem_world_get_view(w).n;
+    if (cfg.snapshot_every > 0 && adem_world_steps(w) % cfg.snapshot_every == 0 &&
+        take_snapshot(&snaps, w)) {
+      cli_error("out of memory keeping snapshots");
+      adem_deposit_free(dep);
+      snapshots_free(&snaps);
+      return CLI_EXIT_FAILURE;
+    }
+    if (interrupted) {
+      if (progress)
+        fputc('\n', stderr);
+      cli_error("interrupted by signal %d at t = %g s: no output written",
+                (int)interrupted, adem_world_time(w));
+      adem_deposit_free(dep);
+      snapshots_free(&snaps);
+      return CLI_EXIT_FAILURE;
+    }
+    now = wall_clock();
+    if (progress && now - last_print > 0.5) {
+      print_progress(dep, now - t0);
+      last_print = now;
+    }
+  }
+  wall_time = wall_clock() - t0;
+  if (progress)
+    fputc('\n', stderr);
+
+  if ((status = analyse(adem_deposit_world(dep), &cfg, &a)) == 0) {
+    status = write_result(cfg.output, &cfg, dep, &a, &snaps, wall_time);
+    if (status == 0)
+      status = write_xdmf(cfg.output, adem_world_get_view(adem_deposit_world(dep)).n);
+    if (status == 0)
+      print_summary(stdout, &cfg, dep, &a, wall_time, psteps, cfg.output, o.json);
+    analysis_free(&a);
+  }
+  snapshots_free(&snaps);
+  adem_deposit_free(dep);
+  return status;
+}

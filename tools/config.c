@@ -1,0 +1,343 @@
+/*
+ * config.c -- adem-deposit's configuration: the key table, the parser,
+ * resolution of derived defaults, and the printer (see config.h).
+ *
+ * One table lists every key once, with its type, where it lives in
+ * run_config, its unit, and a line of help; parsing, printing and the help
+ * text are all driven by it, so a key cannot be parsed but not printed or
+ * documented.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <errno.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/types.h>
+
+#include "cli.h"
+#include "config.h"
+
+typedef enum { T_DOUBLE, T_SIZE, T_ULONG, T_INT, T_STRING, T_BREAK_RULE } key_type;
+
+typedef struct {
+  const char *key;
+  key_type type;
+  size_t offset;          /* in run_config */
+  const char *unit;
+  const char *help;
+} key_def;
+
+#define F(member) offsetof(run_config, member)
+
+static const key_def keys[] = {
+  /* the particles */
+  { "N", T_SIZE, F(deposit.N), "", "number of spheres released (Table S1: 1000)" },
+  { "r_p", T_DOUBLE, F(deposit.r_p), "m", "sphere radius (Table S1: 1e-6)" },
+  { "rho", T_DOUBLE, F(world.material.rho), "kg/m^3", "density (Table S1: 2500)" },
+  { "E", T_DOUBLE, F(world.material.E), "Pa", "Young's modulus (physics.md 11: 1e8)" },
+  { "nu", T_DOUBLE, F(world.material.nu), "", "Poisson ratio, in (-1, 0.5) (physics.md 11: 0.33)" },
+  /* the contacts */
+  { "w", T_DOUBLE, F(world.model.w), "J/m^2", "work of adhesion, 2 gamma (Table S1: 0.030)" },
+  { "mu_f", T_DOUBLE, F(world.model.mu_f), "", "sliding friction coefficient (SI: 0.3)" },
+  { "theta_crit", T_DOUBLE, F(world.model.theta_crit), "rad", "critical rolling angle (SI: 0.01)" },
+  { "alpha_n", T_DOUBLE, F(world.model.alpha_n), "", "normal damping coefficient (physics.md 2: 0.4); or give e_n" },
+  { "e_n", T_DOUBLE, F(e_n), "", "restitution coefficient in (0, 1], mapped to alpha_n by Marshall's fit; 0: use alpha_n" },
+  { "break_rule", T_BREAK_RULE, F(world.model.break_rule), "", "when a contact breaks: displacement (at -delta_C, default) or load (at F = -F_C)" },
+  /* the box and the protocol */
+  { "U0", T_DOUBLE, F(deposit.U0), "m/s", "release speed (Table S2: 0.5)" },
+  { "L", T_DOUBLE, F(L), "m", "box side, periodic in x and y; 0: 20 r_p (Table S1)" },
+  { "H", T_DOUBLE, F(deposit.H), "m", "release height above the substrate; 0: 4 L (Table S1)" },
+  { "g", T_DOUBLE, F(world.gravity), "m/s^2", "gravity along -z (Table S1: 9.81)" },
+  { "dt", T_DOUBLE, F(world.dt), "s", "time step; 0: T/50 (physics.md 7)" },
+  { "release_interval", T_DOUBLE, F(deposit.release_interval), "s", "time between releases; 0: (H/U0)/50" },
+  { "top_gap", T_DOUBLE, F(deposit.top_gap), "m", "least gap between the bed's top and the release height; 0: 4 r_p" },
+  { "rest_window", T_DOUBLE, F(deposit.rest_window), "s", "quiet time that means at rest; 0: 100 oscillation periods" },
+  { "rest_energy_fraction", T_DOUBLE, F(deposit.rest_energy_fraction), "", "at rest when kinetic energy < this * N m U0^2 / 2 (1e-6)" },
+  { "time_limit", T_DOUBLE, F(deposit.time_limit), "s", "simulated time at which the run stops anyway; 0: 2 (N interval + H/U0) + 10 windows" },
+  { "seed", T_ULONG, F(deposit.seed), "", "seed of the random generator (1)" },
+  { "skin", T_DOUBLE, F(world.skin), "m", "Verlet skin of the pair list; 0: 0.1 r_p" },
+  { "threads", T_INT, F(world.threads), "", "OpenMP threads; 0: OpenMP's default; results do not depend on it" },
+  /* the output */
+  { "output", T_STRING, F(output), "", "HDF5 result file (an XDMF sidecar is written beside it)" },
+  { "snapshot_every", T_SIZE, F(snapshot_every), "steps", "write a snapshot of positions every this many steps; 0: none" },
+};
+
+#define N_KEYS (sizeof keys / sizeof keys[0])
+
+run_config config_default(void)
+{
+  run_config c;
+  memset(&c, 0, sizeof c);
+  c.world = adem_world_def_default();
+  c.deposit = adem_deposit_def_default();
+  c.L = 0;
+  c.e_n = 0;
+  strcpy(c.output, "adem-deposit.h5");
+  c.snapshot_every = 0;
+  return c;
+}
+
+static const key_def *find_key(const char *key)
+{
+  size_t k;
+  for (k = 0; k < N_KEYS; k++)
+    if (strcmp(keys[k].key, key) == 0)
+      return &keys[k];
+  return NULL;
+}
+
+int config_set(run_config *cfg, const char *key, const char *value,
+               const char *where)
+{
+  const key_def *def = find_key(key);
+  char opt[160];
+  void *field;
+  if (def == NULL) {
+    cli_error("%s: unknown key '%.60s' (adem-deposit --help-config lists the keys)",
+              where, key);
+    return CLI_EXIT_USAGE;
+  }
+  snprintf(opt, sizeof opt, "%s: %s", where, key);
+  field = (char *)cfg + def->offset;
+  switch (def->type) {
+  case T_DOUBLE:
+    if (cli_parse_double(opt, value, (double *)field))
+      return CLI_EXIT_USAGE;
+    break;
+  case T_SIZE:
+    if (cli_parse_size(opt, value, (size_t *)field))
+      return CLI_EXIT_USAGE;
+    break;
+  case T_ULONG: {
+    size_t v;
+    if (cli_parse_size(opt, value, &v))
+      return CLI_EXIT_USAGE;
+    if (v > (size_t)(unsigned long)-1)
+      return cli_range_error(opt, value, "the seed must fit an unsigned long");
+    *(unsigned long *)field = (unsigned long)v;
+    break;
+  }
+  case T_INT: {
+    size_t v;
+    if (cli_parse_size(opt, value, &v))
+      return CLI_EXIT_USAGE;
+    if (v > 4096)
+      return cli_range_error(opt, value, "threads must be in [0, 4096]");
+    *(int *)field = (int)v;
+    break;
+  }
+  case T_STRING:
+    if (value[0] == '\0')
+      return cli_range_error(opt, value, "a file name must not be empty");
+    if (strlen(value) >= CONFIG_PATH_MAX)
+      return cli_range_error(opt, "...", "the path is too long");
+    if (strpbrk(value, "#\n") != NULL)
+      return cli_range_error(opt, value, "a file name must not contain '#' or a "
+                             "newline (the configuration format could not hold it)");
+    strcpy((char *)field, value);
+    break;
+  case T_BREAK_RULE:
+    if (strcmp(value, "displacement") == 0)
+      *(adem_break_rule *)field = ADEM_BREAK_DISPLACEMENT;
+    else if (strcmp(value, "load") == 0)
+      *(adem_break_rule *)field = ADEM_BREAK_LOAD;
+    else
+      return cli_range_error(opt, value, "break_rule must be 'displacement' or 'load'");
+    break;
+  }
+  if (strcmp(key, "alpha_n") == 0)
+    cfg->alpha_n_set = 1;
+  if (strcmp(key, "e_n") == 0)
+    cfg->e_n_set = 1;
+  return 0;
+}
+
+/* Strips leading and trailing blanks in place; returns the start. */
+static char *trim(char *s)
+{
+  char *end;
+  while (*s == ' ' || *s == '\t' || *s == '\r')
+    s++;
+  end = s + strlen(s);
+  while (end > s && (end[-1] == ' ' || end[-1] == '\t' || end[-1] == '\r' ||
+                     end[-1] == '\n'))
+    *--end = '\0';
+  return s;
+}
+
+int config_read_file(run_config *cfg, const char *path)
+{
+  FILE *fp = fopen(path, "r");
+  char *line = NULL, where[CONFIG_PATH_MAX + 32];
+  size_t cap = 0;
+  ssize_t len;
+  unsigned char seen[N_KEYS];
+  unsigned long number = 0;
+  int status = 0;
+  if (fp == NULL) {
+    cli_error("cannot read configuration '%s': %s", path, strerror(errno));
+    return CLI_EXIT_FAILURE;
+  }
+  memset(seen, 0, sizeof seen);
+  while (status == 0 && (len = getline(&line, &cap, fp)) >= 0) {
+    char *text, *eq, *key, *value, *hash;
+    const key_def *def;
+    number++;
+    snprintf(where, sizeof where, "%s:%lu", path, number);
+    if ((size_t)len != strlen(line)) {
+      cli_error("%s: the line contains a NUL byte: not a text file?", where);
+      status = CLI_EXIT_USAGE;
+      break;
+    }
+    hash = strchr(line, '#');
+    if (hash != NULL)
+      *hash = '\0';
+    text = trim(line);
+    if (*text == '\0')
+      continue;
+    eq = strchr(text, '=');
+    if (eq == NULL) {
+      cli_error("%s: '%.60s' is not 'key = value'", where, text);
+      status = CLI_EXIT_USAGE;
+      break;
+    }
+    *eq = '\0';
+    key = trim(text);
+    value = trim(eq + 1);
+    def = find_key(key);
+    if (def != NULL) {
+      if (seen[def - keys]) {
+        cli_error("%s: key '%s' given twice in this file", where, key);
+        status = CLI_EXIT_USAGE;
+        break;
+      }
+      seen[def - keys] = 1;
+    }
+    status = config_set(cfg, key, value, where);
+  }
+  if (status == 0 && ferror(fp)) {
+    cli_error("cannot read configuration '%s': %s", path, strerror(errno));
+    status = CLI_EXIT_FAILURE;
+  }
+  free(line);
+  fclose(fp);
+  return status;
+}
+
+int config_set_argument(run_config *cfg, const char *argument)
+{
+  char buffer[CONFIG_PATH_MAX + 256];
+  char *eq;
+  if (strlen(argument) >= sizeof buffer) {
+    cli_error("command line: argument too long");
+    return CLI_EXIT_USAGE;
+  }
+  strcpy(buffer, argument);
+  eq = strchr(buffer, '=');
+  if (eq == NULL) {
+    cli_error("command line: '%s' is not key=value", argument);
+    return CLI_EXIT_USAGE;
+  }
+  *eq = '\0';
+  return config_set(cfg, trim(buffer), trim(eq + 1), "command line");
+}
+
+int config_resolve(run_config *cfg)
+{
+  adem_error err;
+  double r_p = cfg->deposit.r_p;
+  if (cfg->alpha_n_set && cfg->e_n_set) {
+    cli_error("alpha_n and e_n both given: give one (e_n is mapped to alpha_n)");
+    return CLI_EXIT_USAGE;
+  }
+  if (cfg->e_n_set && cfg->e_n != 0) {
+    if (adem_model_alpha_from_restitution(cfg->e_n, &cfg->world.model.alpha_n, &err)) {
+      cli_error("%s", err.message);
+      return CLI_EXIT_USAGE;
+    }
+  }
+  if (!(r_p > 0 && r_p < 1.0)) {
+    cli_error("r_p = %g is out of range: the radius (m) must be in (0, 1)", r_p);
+    return CLI_EXIT_USAGE;
+  }
+  if (cfg->L == 0)
+    cfg->L = 20.0 * r_p;                 /* Table S1 */
+  if (!(cfg->L > 0 && cfg->L < 1.0)) {
+    cli_error("L = %g is out of range: the box side (m) must be in (0, 1) "
+              "(or 0: 20 r_p)", cfg->L);
+    return CLI_EXIT_USAGE;
+  }
+  cfg->world.L_x = cfg->world.L_y = cfg->L;
+  cfg->world.r_min = cfg->world.r_max = r_p;
+  cfg->world.U0 = cfg->deposit.U0;       /* the speed dt must resolve */
+  cfg->world.wall_material = cfg->world.material;
+  if (cfg->world.skin == 0)
+    cfg->world.skin = 0.1 * r_p;         /* the world's default, made explicit */
+  if (adem_deposit_def_validate(&cfg->deposit, &cfg->world, &err)) {
+    cli_error("%s", err.message);
+    return CLI_EXIT_USAGE;
+  }
+  if (cfg->world.dt == 0 &&
+      adem_integrate_contact_time(&cfg->world, NULL, &cfg->world.dt, &err)) {
+    cli_error("%s", err.message);
+    return CLI_EXIT_USAGE;
+  }
+  if (adem_deposit_def_resolve(&cfg->deposit, &cfg->world, &err)) {
+    cli_error("%s", err.message);
+    return CLI_EXIT_USAGE;
+  }
+  return 0;
+}
+
+/* The shortest %g form that reads back as exactly v. */
+static void print_double(FILE *out, double v)
+{
+  char text[64];
+  int digits;
+  for (digits = 1; digits < 17; digits++) {
+    snprintf(text, sizeof text, "%.*g", digits, v);
+    if (strtod(text, NULL) == v)
+      break;
+  }
+  if (digits == 17)
+    snprintf(text, sizeof text, "%.17g", v);
+  fputs(text, out);
+}
+
+void config_print(const run_config *cfg, FILE *out)
+{
+  size_t k;
+  fprintf(out, "# adem-deposit configuration (adem %s); every key, resolved.\n",
+          adem_version());
+  for (k = 0; k < N_KEYS; k++) {
+    const void *field = (const char *)cfg + keys[k].offset;
+    if (strcmp(keys[k].key, "e_n") == 0)
+      continue;   /* resolved into alpha_n */
+    fprintf(out, "%-20s = ", keys[k].key);
+    switch (keys[k].type) {
+    case T_DOUBLE: print_double(out, *(const double *)field); break;
+    case T_SIZE:   fprintf(out, "%lu", (unsigned long)*(const size_t *)field); break;
+    case T_ULONG:  fprintf(out, "%lu", *(const unsigned long *)field); break;
+    case T_INT:    fprintf(out, "%d", *(const int *)field); break;
+    case T_STRING: fprintf(out, "%s", (const char *)field); break;
+    case T_BREAK_RULE:
+      fprintf(out, "%s", *(const adem_break_rule *)field == ADEM_BREAK_LOAD
+                         ? "load" : "displacement");
+      break;
+    }
+    if (keys[k].unit[0])
+      fprintf(out, "   # %s", keys[k].unit);
+    fputc('\n', out);
+  }
+}
+
+void config_print_help(FILE *out)
+{
+  size_t k;
+  fprintf(out, "Configuration keys (file: 'key = value', # comments; command "
+               "line: key=value):\n\n");
+  for (k = 0; k < N_KEYS; k++)
+    fprintf(out, "  %-20s %-8s %s\n", keys[k].key, keys[k].unit, keys[k].help);
+}

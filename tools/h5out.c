@@ -1,0 +1,144 @@
+/*
+ * h5out.c -- HDF5 files built in memory and written atomically (h5out.h).
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "h5out.h"
+
+hid_t h5out_create(void)
+{
+  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS), file = -1;
+  if (fapl < 0)
+    return -1;
+  if (H5Pset_fapl_core(fapl, 1 << 20, 0) >= 0)
+    file = H5Fcreate("adem-memory-image", H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
+  return file;
+}
+
+hid_t h5out_group(hid_t loc, const char *name)
+{
+  return H5Gcreate2(loc, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+}
+
+/* A scalar attribute of any type. */
+static int attr(hid_t loc, const char *name, hid_t file_type, hid_t mem_type,
+                const void *value)
+{
+  hid_t space = H5Screate(H5S_SCALAR), a;
+  int failed;
+  if (space < 0)
+    return -1;
+  a = H5Acreate2(loc, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT);
+  failed = a < 0 || H5Awrite(a, mem_type, value) < 0;
+  if (a >= 0)
+    failed |= H5Aclose(a) < 0;
+  failed |= H5Sclose(space) < 0;
+  return failed ? -1 : 0;
+}
+
+int h5out_attr_text(hid_t loc, const char *name, const char *text)
+{
+  hid_t type = H5Tcopy(H5T_C_S1);
+  int failed;
+  if (type < 0)
+    return -1;
+  failed = H5Tset_size(type, strlen(text) + 1) < 0 ||
+           H5Tset_strpad(type, H5T_STR_NULLTERM) < 0 ||
+           attr(loc, name, type, type, text) < 0;
+  failed |= H5Tclose(type) < 0;
+  return failed ? -1 : 0;
+}
+
+int h5out_attr_double(hid_t loc, const char *name, double value)
+{
+  return attr(loc, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value);
+}
+
+int h5out_attr_u64(hid_t loc, const char *name, unsigned long long value)
+{
+  return attr(loc, name, H5T_STD_U64LE, H5T_NATIVE_ULLONG, &value);
+}
+
+static int dataset(hid_t loc, const char *name, hid_t file_type, hid_t mem_type,
+                   const void *data, size_t rows, size_t cols, const char *units,
+                   const char *description)
+{
+  hsize_t dims[2];
+  hid_t space, set;
+  int failed;
+  dims[0] = rows;
+  dims[1] = cols;
+  space = H5Screate_simple(cols == 1 ? 1 : 2, dims, NULL);
+  if (space < 0)
+    return -1;
+  set = H5Dcreate2(loc, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT,
+                   H5P_DEFAULT);
+  failed = set < 0 ||
+           (rows * cols > 0 &&
+            H5Dwrite(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) ||
+           (units && h5out_attr_text(set, "units", units) < 0) ||
+           (description && h5out_attr_text(set, "description", description) < 0);
+  if (set >= 0)
+    failed |= H5Dclose(set) < 0;
+  failed |= H5Sclose(space) < 0;
+  return failed ? -1 : 0;
+}
+
+int h5out_doubles(hid_t loc, const char *name, const double *data, size_t rows,
+                  size_t cols, const char *units, const char *description)
+{
+  return dataset(loc, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data, rows, cols,
+                 units, description);
+}
+
+int h5out_u64s(hid_t loc, const char *name, const unsigned long long *data,
+               size_t rows, size_t cols, const char *description)
+{
+  return dataset(loc, name, H5T_STD_U64LE, H5T_NATIVE_ULLONG, data, rows, cols,
+                 NULL, description);
+}
+
+/* The innermost HDF5 error message, for reports. */
+static herr_t first_error(unsigned k, const H5E_error2_t *e, void *data)
+{
+  char *buf = data;
+  if (k == 0 && e->desc != NULL)
+    snprintf(buf, 160, "%s", e->desc);
+  return 0;
+}
+
+int h5out_commit(hid_t file, int failed, const char *opt, const char *path)
+{
+  ssize_t len = -1;
+  void *image = NULL;
+  cli_atomic out;
+  int status;
+  if (!failed)
+    failed = H5Fflush(file, H5F_SCOPE_GLOBAL) < 0 ||
+             (len = H5Fget_file_image(file, NULL, 0)) < 0 ||
+             (image = malloc((size_t)len)) == NULL ||
+             H5Fget_file_image(file, image, (size_t)len) < 0;
+  if (H5Fclose(file) < 0)
+    failed = 1;
+  if (failed) {
+    char detail[160] = "no detail from HDF5";
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, first_error, detail);
+    cli_error("%s%scannot write '%s': HDF5 failed: %s", opt ? opt : "",
+              opt ? ": " : "", path, detail);
+    free(image);
+    return CLI_EXIT_FAILURE;
+  }
+  if ((status = cli_atomic_open(&out, opt, path)) != 0) {
+    free(image);
+    return status;
+  }
+  fwrite(image, 1, (size_t)len, out.fp);
+  free(image);
+  return cli_atomic_commit(&out);
+}
