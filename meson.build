@@ -11,7 +11,7 @@ project('adem', 'c',
   default_options : [
     'c_std=c99',
     'warning_level=3',        # -Wall -Wextra -pedantic
-    'buildtype=debugoptimized',
+    'buildtype=release',      # -O3: a deposition is hours of compute
     'default_library=both',
   ])
 
@@ -24,6 +24,7 @@ omp_dep  = dependency('openmp', required : get_option('openmp'))
 
 subdir('lib')
 subdir('tools')
+subdir('bench')
 if get_option('tests')
   subdir('tests')
 endif

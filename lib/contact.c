@@ -69,11 +69,15 @@ void adem_contact_eval(const adem_jkr_table *table, const adem_pair *pair,
   double v_n = vec3_dot(geom->v_rel, geom->n);
   int c;
 
-  memset(out, 0, sizeof *out);
   adem_jkr_normal(table, pair, model, geom->delta, v_n, history->in_contact,
                   &out->normal);
   history->in_contact = out->normal.in_contact;
   if (!out->normal.in_contact) {
+    /* Cleared only here: in contact every field is written below, and the
+       contact loop is hot enough for a 400-byte memset to show. */
+    adem_normal normal = out->normal;
+    memset(out, 0, sizeof *out);
+    out->normal = normal;
     memset(history->delta_t, 0, sizeof history->delta_t);
     memset(history->xi, 0, sizeof history->xi);
     history->phi_t = 0;

@@ -176,14 +176,29 @@ static int n_threads(const adem_world *w)
 #endif
 }
 
+/*
+ * The minimum image of a separation d along a periodic axis of period L.
+ * Positions are kept in [0, L), so |d| < L and one conditional shift
+ * suffices.  It agrees with adem_cells_min_image()'s d - L round(d / L)
+ * except at |d| = L/2 exactly, where no pair is within range (the box is
+ * at least twice the list cutoff), and it spares the hottest loop a call
+ * to round().
+ */
+static double min_image(double d, double L)
+{
+  if (d >= 0.5 * L)
+    return d - L;
+  if (d < -0.5 * L)
+    return d + L;
+  return d;
+}
+
 /* Step 4: every pair slot.  dt = 0 evaluates without advancing histories. */
 static void eval_pairs(adem_world *w, double dt, events *total)
 {
   size_t made = 0, broken = 0, slips = 0;
   long k, n_slots = (long)w->n_slots;
   const double L_x = w->def.L_x, L_y = w->def.L_y;
-  (void)L_x;
-  (void)L_y;
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
     reduction(+ : made, broken, slips) if (n_slots >= MIN_PARALLEL_ITEMS)
@@ -196,10 +211,9 @@ static void eval_pairs(adem_world *w, double dt, events *total)
     events ev = { 0, 0, 0 };
     int c;
 
-    d[0] = w->x[0][j] - w->x[0][i];
-    d[1] = w->x[1][j] - w->x[1][i];
+    d[0] = min_image(w->x[0][j] - w->x[0][i], L_x);
+    d[1] = min_image(w->x[1][j] - w->x[1][i], L_y);
     d[2] = w->x[2][j] - w->x[2][i];
-    adem_cells_min_image(w->cells, d);
     dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     /* Quick exit for the common case: apart and not bonded. */
     reach = w->r[i] + w->r[j];

@@ -547,7 +547,7 @@ int adem_jkr_force(const adem_jkr_table *table, const adem_pair *pair,
                    adem_break_rule rule, double delta, int was_in_contact,
                    double *F_ne, double *a)
 {
-  double d, F_hat, x;
+  double d, F_hat = 0, x = 0;   /* set by the evaluation below; d >= -1 there */
 
   if (pair->w == 0) {
     /* Hertz: in contact exactly while pressed. */

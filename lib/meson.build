@@ -15,8 +15,16 @@ adem_sources = files(
 
 adem_inc = include_directories('.')
 
+# The library calls its own public functions in the contact loop (the
+# world is built from the pure laws).  By default a shared library must
+# let every exported function be interposed, which forbids inlining them
+# into each other and sends each call through the PLT; adem does not
+# support interposing its functions, so it tells the compiler so.
+adem_c_args = cc.get_supported_arguments('-fno-semantic-interposition')
+
 libadem = library('adem', adem_sources,
   include_directories : adem_inc,
+  c_args : adem_c_args,
   dependencies : [m_dep, gsl_dep, omp_dep],
   version : meson.project_version(),
   install : true)
