@@ -18,6 +18,19 @@ threaded_suites = [
   'deposit',
 ]
 
+# The acceptance tests of physics.md 10 on full depositions (minutes each):
+# suite 'slow', run by CI and by './test.sh --suite slow', not by ./test.sh.
+# They run in order (priority), one at a time; 'absolute' reuses the L = 20
+# r_p measurement of 'table_s2' and is expected to fail (physics.md 10).
+test_slow_exe = executable('test_slow', 'test_slow.c',
+  dependencies : [adem_dep, check_dep, gsl_dep, m_dep])
+test('table_s2', test_slow_exe, args : ['table_s2'], suite : 'slow',
+     timeout : 3600, is_parallel : false, priority : 30)
+test('u0_10', test_slow_exe, args : ['u0_10'], suite : 'slow',
+     timeout : 3600, is_parallel : false, priority : 20)
+test('absolute_table_s2', test_slow_exe, args : ['absolute'], suite : 'slow',
+     timeout : 3600, is_parallel : false, priority : 10, should_fail : true)
+
 foreach name : unit_suites + threaded_suites
   exe = executable('test_' + name, 'test_' + name + '.c',
     dependencies : [adem_dep, check_dep, gsl_dep, m_dep])

@@ -1,0 +1,179 @@
+/*
+ * test_slow.c -- the acceptance tests of physics.md 10 on full N = 1000
+ * depositions (minutes each; the 'slow' suite, which CI runs but
+ * ./test.sh does not).
+ *
+ *   test_slow table_s2   (1) L = 20 r_p and L = 40 r_p (one seed each)
+ *                            agree within the seed-to-seed scatter that
+ *                            bench/table_s2.sh measured;
+ *   test_slow u0_10      (2) U0 = 10 m/s gives phi = 0.575 +- 0.02;
+ *   test_slow absolute   (3) the absolute Table S2 band, phi = 0.149 +-
+ *                            0.015 and Z = 2.21 +- 0.15, at L = 20 r_p:
+ *                            registered as expected to fail (physics.md
+ *                            10: a known discrepancy); it prints the
+ *                            measured values.  If it ever passes, meson
+ *                            reports an unexpected pass and the marking
+ *                            must go.
+ *
+ * Mode (1) leaves its L = 20 r_p measurement in slow_table_s2_L20.txt in
+ * the working directory; mode (3) reuses it when present instead of
+ * running the same deposition again.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <adem/adem.h>
+
+#include "testutil.h"
+
+/*
+ * Seed-to-seed scatter of phi and Z (sample standard deviation over 3
+ * seeds), measured by bench/table_s2.sh (README, "Table S2 as adem
+ * measures it"): the largest of the two box sizes is used for both.
+ */
+#define SCATTER_PHI 0.010
+#define SCATTER_Z 0.10
+
+typedef struct {
+  double phi, Z;
+} measure;
+
+static measure deposit(double L, unsigned long seed, double U0)
+{
+  adem_world_def w = adem_world_def_default();
+  adem_deposit_def d = adem_deposit_def_default();
+  adem_deposit *dep;
+  adem_error err;
+  const adem_world *world;
+  adem_world_view view;
+  adem_world_contact *list;
+  adem_packing_box box;
+  adem_packing_slab slab;
+  adem_packing_contacts contacts;
+  adem_packing_coordination_stats zs;
+  size_t *ci, *cj, n_c, k;
+  measure m;
+
+  w.L_x = w.L_y = L;
+  w.U0 = d.U0 = U0;
+  w.threads = 2;   /* results do not depend on it */
+  d.seed = seed;
+  dep = adem_deposit_alloc(&w, &d, &err);
+  ck_assert_msg(dep != NULL, "%s", err.message);
+  while (adem_deposit_get_progress(dep).end == ADEM_DEPOSIT_RUNNING)
+    ck_assert_int_eq(adem_deposit_advance(dep, 100000, &err), ADEM_OK);
+  ck_assert_msg(adem_deposit_get_progress(dep).end != ADEM_DEPOSIT_TIME_LIMIT,
+                "the bed never came to rest");
+
+  world = adem_deposit_world_const(dep);
+  view = adem_world_get_view(world);
+  n_c = adem_world_get_contacts(world, NULL, 0);
+  list = malloc((n_c + 1) * sizeof *list);
+  ci = malloc((n_c + 1) * sizeof *ci);
+  cj = malloc((n_c + 1) * sizeof *cj);
+  adem_world_get_contacts(world, list, n_c);
+  for (k = 0; k < n_c; k++) {
+    ci[k] = list[k].i;
+    cj[k] = list[k].j;
+  }
+  contacts.n_contacts = n_c;
+  contacts.i = ci;
+  contacts.j = cj;
+  contacts.F_n = NULL;
+  box.L_x = box.L_y = L;
+  box.z_wall = 0;
+  ck_assert_int_eq(adem_packing_default_slab(view.n, view.x[2], view.r, &box, d.r_p,
+                                             NULL, &slab, &err), ADEM_OK);
+  ck_assert_int_eq(adem_packing_slab_volume_fraction(view.n, view.x[2], view.r, &box,
+                                                     &slab, &m.phi, &err), ADEM_OK);
+  ck_assert_int_eq(adem_packing_coordination(view.n, view.x[2], &slab, &contacts, NULL,
+                                             NULL, 0, &zs, &err), ADEM_OK);
+  m.Z = zs.Z;
+  free(list);
+  free(ci);
+  free(cj);
+  adem_deposit_free(dep);
+  printf("deposition L = %g m, seed %lu, U0 = %g m/s: phi = %.4f, Z = %.3f\n",
+         L, seed, U0, m.phi, m.Z);
+  return m;
+}
+
+static const char *cache = "slow_table_s2_L20.txt";
+
+START_TEST(test_table_s2_box_size)
+{
+  measure a = deposit(20e-6, 1, 0.5), b = deposit(40e-6, 1, 0.5);
+  double tol_phi = 2.0 * sqrt(2.0) * SCATTER_PHI, tol_Z = 2.0 * sqrt(2.0) * SCATTER_Z;
+  FILE *fp = fopen(cache, "w");
+  if (fp) {
+    fprintf(fp, "%.17g %.17g\n", a.phi, a.Z);
+    fclose(fp);
+  }
+  /* The difference of two independent seeds has std sqrt(2) sigma; two
+     of those is the band. */
+  ck_assert_msg(fabs(a.phi - b.phi) <= tol_phi,
+                "phi(L=20) = %.4f, phi(L=40) = %.4f: differ by more than %.4f",
+                a.phi, b.phi, tol_phi);
+  ck_assert_msg(fabs(a.Z - b.Z) <= tol_Z,
+                "Z(L=20) = %.3f, Z(L=40) = %.3f: differ by more than %.3f",
+                a.Z, b.Z, tol_Z);
+}
+END_TEST
+
+START_TEST(test_u0_10)
+{
+  measure m = deposit(20e-6, 1, 10.0);
+  ck_assert_msg(fabs(m.phi - 0.575) <= 0.02, "phi = %.4f at U0 = 10 m/s, SI: 0.575", m.phi);
+}
+END_TEST
+
+START_TEST(test_absolute_table_s2)
+{
+  measure m;
+  FILE *fp = fopen(cache, "r");
+  if (fp == NULL || fscanf(fp, "%lf %lf", &m.phi, &m.Z) != 2)
+    m = deposit(20e-6, 1, 0.5);
+  else
+    printf("L = 20 r_p measured by 'test_slow table_s2': phi = %.4f, Z = %.3f\n",
+           m.phi, m.Z);
+  if (fp)
+    fclose(fp);
+  printf("Table S2 (SI): phi = 0.149, Z = 2.21; adem: phi = %.4f, Z = %.3f\n",
+         m.phi, m.Z);
+  ck_assert_msg(fabs(m.phi - 0.149) <= 0.015 && fabs(m.Z - 2.21) <= 0.15,
+                "outside the Table S2 band (expected, physics.md 10): phi = %.4f "
+                "(0.149 +- 0.015), Z = %.3f (2.21 +- 0.15)", m.phi, m.Z);
+}
+END_TEST
+
+int main(int argc, char **argv)
+{
+  Suite *s = suite_create("slow");
+  TCase *tc = tcase_create(argc > 1 ? argv[1] : "none");
+  SRunner *runner;
+  int failed;
+  tcase_set_timeout(tc, 3600);
+  if (argc > 1 && strcmp(argv[1], "table_s2") == 0)
+    tcase_add_test(tc, test_table_s2_box_size);
+  else if (argc > 1 && strcmp(argv[1], "u0_10") == 0)
+    tcase_add_test(tc, test_u0_10);
+  else if (argc > 1 && strcmp(argv[1], "absolute") == 0)
+    tcase_add_test(tc, test_absolute_table_s2);
+  else {
+    fprintf(stderr, "usage: %s table_s2|u0_10|absolute\n", argv[0]);
+    return 2;
+  }
+  suite_add_tcase(s, tc);
+  runner = srunner_create(s);
+  /* The expected failure stays out of Check's pass/fail summary lines (CI
+     adds those up); meson counts it as "Expected Fail". */
+  srunner_run_all(runner, strcmp(argv[1], "absolute") == 0 ? CK_SILENT : CK_VERBOSE);
+  if (strcmp(argv[1], "absolute") == 0)
+    printf("absolute Table S2 band: %s (expected to fail, physics.md 10)\n",
+           srunner_ntests_failed(runner) ? "outside" : "INSIDE - remove the should_fail marking");
+  failed = srunner_ntests_failed(runner);
+  srunner_free(runner);
+  return failed == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
