@@ -28,3 +28,4 @@ subdir('bench')
 if get_option('tests')
   subdir('tests')
 endif
+subdir('doc')

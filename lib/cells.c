@@ -415,6 +415,7 @@ static double wrap(double v, double L)
   return w < 0 ? w + L : w;
 }
 
+/* [doc:sort-into-cells] */
 /* Bins every sphere and counting-sorts the indices by cell. */
 static void sort_into_cells(adem_cells *c, size_t n, const double *x,
                             const double *y, const double *z)
@@ -443,6 +444,7 @@ static void sort_into_cells(adem_cells *c, size_t n, const double *x,
     start[cell] = start[cell - 1];
   start[0] = 0;
 }
+/* [/doc:sort-into-cells] */
 
 /*
  * The distinct columns next to column k of a periodic row of n columns:
@@ -488,6 +490,7 @@ static void sort_run(adem_cells_pair *run, size_t len)
   }
 }
 
+/* [doc:find-pairs] */
 /* Step 3 of the build: the pairs of sphere i with every j > i. */
 static adem_status find_pairs_of(adem_cells *c, size_t i, const double *x,
                                  const double *y, const double *z,
@@ -531,6 +534,7 @@ static adem_status find_pairs_of(adem_cells *c, size_t i, const double *x,
   sort_run(c->pairs + first, c->n_pairs - first);
   return ADEM_OK;
 }
+/* [/doc:find-pairs] */
 
 adem_status adem_cells_build(adem_cells *c, size_t n, const double *x,
                              const double *y, const double *z,
@@ -603,6 +607,7 @@ const adem_cells_pair *adem_cells_pairs(const adem_cells *c, size_t *n_pairs)
   return c->pairs;
 }
 
+/* [doc:needs-rebuild] */
 int adem_cells_needs_rebuild(const adem_cells *c, size_t n, const double *x,
                              const double *y, const double *z)
 {
@@ -628,6 +633,7 @@ int adem_cells_needs_rebuild(const adem_cells *c, size_t n, const double *x,
   }
   return 0;
 }
+/* [/doc:needs-rebuild] */
 
 void adem_cells_min_image(const adem_cells *c, double d[3])
 {

@@ -13,6 +13,7 @@
 #include "adem/contact.h"
 #include "vec3.h"
 
+/* [doc:geom-pair] */
 adem_status adem_contact_geom_pair(const double x_i[3], const double v_i[3],
                                    const double omega_i[3], double r_i,
                                    const double x_j[3], const double v_j[3],
@@ -41,6 +42,7 @@ adem_status adem_contact_geom_pair(const double x_i[3], const double v_i[3],
     geom->v_rel[c] += v_i[c] - v_j[c];
   return ADEM_OK;
 }
+/* [/doc:geom-pair] */
 
 void adem_contact_geom_wall(const double x_i[3], const double v_i[3],
                             const double omega_i[3], double r_i,
@@ -61,6 +63,7 @@ void adem_contact_geom_wall(const double x_i[3], const double v_i[3],
   memcpy(geom->omega_rel, omega_i, sizeof geom->omega_rel);
 }
 
+/* [doc:contact-eval] */
 void adem_contact_eval(const adem_jkr_table *table, const adem_pair *pair,
                        const adem_model *model, const adem_contact_geom *geom,
                        double dt, adem_contact_history *history,
@@ -97,3 +100,4 @@ void adem_contact_eval(const adem_jkr_table *table, const adem_pair *pair,
     out->T_j[c] = out->slide.T_j[c] + out->roll.T_j[c] + out->twist.T_j[c];
   }
 }
+/* [/doc:contact-eval] */

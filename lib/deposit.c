@@ -26,11 +26,25 @@
 
 #include "adem/deposit.h"
 #include "adem/integrate.h"
+#include "adem/version.h"
+#include "blob.h"
 #include "internal.h"
+#include "world_impl.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
+
+/*
+ * The instability guard [decided here].  A particle faster than
+ * RUNAWAY_SPEED U0, a centre that is not finite, or two spheres that
+ * overlap by more than RUNAWAY_OVERLAP of the smaller radius mean the
+ * time step no longer resolves the contacts; the run stops.  (At U0 = 10
+ * m/s the deepest overlaps are 0.2 r_p, and nothing moves faster than a
+ * few U0.)
+ */
+#define RUNAWAY_SPEED 100.0
+#define RUNAWAY_OVERLAP 0.5
 
 /* Steps between bookkeeping checks [decided here; see the top]. */
 #define CHECK_STEPS 100
@@ -316,6 +330,39 @@ static adem_status grow_scratch(adem_deposit *dep, size_t n)
   return ADEM_OK;
 }
 
+static adem_status guard(const adem_deposit *dep, adem_error *err)
+{
+  const adem_world *w = dep->world;
+  adem_world_view view = adem_world_get_view(w);
+  double v_max = RUNAWAY_SPEED * dep->def.U0;
+  size_t i, k;
+  for (i = 0; i < view.n; i++) {
+    double v2 = view.v[0][i] * view.v[0][i] + view.v[1][i] * view.v[1][i] +
+                view.v[2][i] * view.v[2][i];
+    if (!(isfinite(view.x[0][i]) && isfinite(view.x[1][i]) && isfinite(view.x[2][i])) ||
+        !(v2 <= v_max * v_max))
+      return adem_error_set(err, ADEM_EUNSTABLE, "unstable at step %lu: particle %lu "
+                            "has x = (%g, %g, %g) m, |v| = %g m/s (limit %g U0 = %g "
+                            "m/s); the time step dt = %g s is likely too large for "
+                            "these parameters", (unsigned long)adem_world_steps(w),
+                            (unsigned long)i, view.x[0][i], view.x[1][i],
+                            view.x[2][i], sqrt(v2), RUNAWAY_SPEED, v_max,
+                            adem_world_dt(w));
+  }
+  for (k = 0; k < w->n_slots; k++) {
+    const world_slot *s = &w->slots[k];
+    double r = fmin(view.r[s->i], view.r[s->j]);
+    if (s->h.in_contact && !(s->delta <= RUNAWAY_OVERLAP * r))
+      return adem_error_set(err, ADEM_EUNSTABLE, "unstable at step %lu: particles "
+                            "%lu and %lu overlap by %g m, more than %g of the radius; "
+                            "the time step dt = %g s is likely too large for these "
+                            "parameters", (unsigned long)adem_world_steps(w),
+                            (unsigned long)s->i, (unsigned long)s->j, s->delta,
+                            RUNAWAY_OVERLAP, adem_world_dt(w));
+  }
+  return ADEM_OK;
+}
+
 /* Re-releases, the bed's top and z_in, and the rest criteria. */
 static adem_status check(adem_deposit *dep, adem_error *err)
 {
@@ -328,12 +375,15 @@ static adem_status check(adem_deposit *dep, adem_error *err)
   size_t events = stats.made + stats.broken + stats.slips, i;
   adem_status status;
 
+  if ((status = guard(dep, err)))
+    return status;
   if (events != dep->events_seen) {
     dep->events_seen = events;
     p->last_event_time = now;
   }
   p->time = now;
 
+  /* [doc:rerelease] */
   /* Spheres that bounced back above the release plane start again. */
   for (i = 0; i < view.n; i++) {
     if (view.x[2][i] - wd->z_wall > p->z_in && view.v[2][i] > 0) {
@@ -347,6 +397,7 @@ static adem_status check(adem_deposit *dep, adem_error *err)
       view = adem_world_get_view(w);
     }
   }
+  /* [/doc:rerelease] */
 
   /* The bed's top: the highest surface point of a sphere touching anything. */
   if (grow_scratch(dep, view.n))
@@ -361,6 +412,7 @@ static adem_status check(adem_deposit *dep, adem_error *err)
     p->z_in_moves++;
   }
 
+  /* [doc:rest] */
   /* Rest: only once everything is released. */
   if (p->released == dep->def.N) {
     double quiet_since = fmax(p->last_event_time, dep->last_release_time);
@@ -374,6 +426,7 @@ static adem_status check(adem_deposit *dep, adem_error *err)
   }
   if (p->end == ADEM_DEPOSIT_RUNNING && now >= dep->def.time_limit)
     p->end = ADEM_DEPOSIT_TIME_LIMIT;
+  /* [/doc:rest] */
   return ADEM_OK;
 }
 
@@ -413,4 +466,132 @@ adem_status adem_deposit_advance(adem_deposit *dep, size_t max_steps,
     dep->progress.time = adem_world_time(w);
   }
   return adem_error_clear(err);
+}
+
+/* ---------------------------------------------------------------- */
+/* Checkpoints                                                      */
+/* ---------------------------------------------------------------- */
+
+#define CHECKPOINT_MAGIC "ADEMCKP1"
+#define CHECKPOINT_FORMAT 1u
+
+/* What must match between the writer and the reader of a checkpoint. */
+typedef struct {
+  char magic[8];
+  unsigned format;
+  char version[32];
+  unsigned size_world_def, size_deposit_def, size_slot, size_size_t;
+  double one;                  /* 1.0: catches another byte order */
+  size_t rng_size;
+} checkpoint_header;
+
+static void fill_header(checkpoint_header *h, size_t rng_size)
+{
+  memset(h, 0, sizeof *h);
+  memcpy(h->magic, CHECKPOINT_MAGIC, 8);
+  h->format = CHECKPOINT_FORMAT;
+  strncpy(h->version, adem_version(), sizeof h->version - 1);
+  h->size_world_def = (unsigned)sizeof(adem_world_def);
+  h->size_deposit_def = (unsigned)sizeof(adem_deposit_def);
+  h->size_slot = (unsigned)sizeof(world_slot);
+  h->size_size_t = (unsigned)sizeof(size_t);
+  h->one = 1.0;
+  h->rng_size = rng_size;
+}
+
+const adem_world_def *adem_deposit_get_world_def(const adem_deposit *dep)
+{
+  return adem_world_get_def(dep->world);
+}
+
+adem_status adem_deposit_save(const adem_deposit *dep, void **data, size_t *size,
+                              adem_error *err)
+{
+  blob_writer b = { NULL, 0, 0, 0 };
+  checkpoint_header h;
+  size_t rng_size = gsl_rng_size(dep->rng);
+  fill_header(&h, rng_size);
+  blob_put(&b, &h, sizeof h);
+  blob_put(&b, adem_world_get_def(dep->world), sizeof(adem_world_def));
+  blob_put(&b, &dep->def, sizeof dep->def);
+  blob_put(&b, &dep->progress, sizeof dep->progress);
+  blob_put(&b, &dep->events_seen, sizeof dep->events_seen);
+  blob_put(&b, &dep->last_release_time, sizeof dep->last_release_time);
+  blob_put(&b, gsl_rng_state(dep->rng), rng_size);
+  world_save(dep->world, &b);
+  if (b.failed) {
+    free(b.data);
+    return adem_error_set(err, ADEM_ENOMEM, "out of memory writing a checkpoint");
+  }
+  *data = b.data;
+  *size = b.size;
+  return adem_error_clear(err);
+}
+
+adem_deposit *adem_deposit_load(const void *data, size_t size, adem_error *err)
+{
+  blob_reader b;
+  checkpoint_header h, want;
+  adem_world_def world;
+  adem_deposit_def def;
+  adem_deposit *dep;
+  adem_deposit_progress progress;
+  size_t events_seen;
+  double last_release;
+  b.data = data;
+  b.size = size;
+  b.pos = 0;
+  b.failed = 0;
+  if (!blob_get(&b, &h, sizeof h) || memcmp(h.magic, CHECKPOINT_MAGIC, 8) != 0) {
+    adem_error_set(err, ADEM_EFORMAT, "not an adem checkpoint (no %s header)",
+                   CHECKPOINT_MAGIC);
+    return NULL;
+  }
+  h.version[sizeof h.version - 1] = '\0';
+  fill_header(&want, h.rng_size);
+  if (h.format != want.format || strcmp(h.version, want.version) != 0) {
+    adem_error_set(err, ADEM_EFORMAT, "checkpoint written by adem %s (format %u); "
+                   "this is adem %s (format %u): resume it with the adem that wrote it",
+                   h.version, h.format, want.version, want.format);
+    return NULL;
+  }
+  if (h.one != 1.0 || h.size_world_def != want.size_world_def ||
+      h.size_deposit_def != want.size_deposit_def || h.size_slot != want.size_slot ||
+      h.size_size_t != want.size_size_t) {
+    adem_error_set(err, ADEM_EFORMAT, "checkpoint written on a machine of another "
+                   "byte order or word size, or by another build of adem");
+    return NULL;
+  }
+  if (!blob_get(&b, &world, sizeof world) || !blob_get(&b, &def, sizeof def) ||
+      !blob_get(&b, &progress, sizeof progress) ||
+      !blob_get(&b, &events_seen, sizeof events_seen) ||
+      !blob_get(&b, &last_release, sizeof last_release)) {
+    adem_error_set(err, ADEM_EFORMAT, "checkpoint truncated in its definitions");
+    return NULL;
+  }
+  dep = adem_deposit_alloc(&world, &def, err);
+  if (dep == NULL)
+    return NULL;
+  if (h.rng_size != gsl_rng_size(dep->rng) ||
+      !blob_get(&b, gsl_rng_state(dep->rng), h.rng_size)) {
+    adem_error_set(err, ADEM_EFORMAT, "checkpoint truncated or corrupt in the "
+                   "random generator's state");
+    adem_deposit_free(dep);
+    return NULL;
+  }
+  dep->progress = progress;
+  dep->events_seen = events_seen;
+  dep->last_release_time = last_release;
+  if (world_load(dep->world, &b, err)) {
+    adem_deposit_free(dep);
+    return NULL;
+  }
+  if (b.pos != b.size) {
+    adem_error_set(err, ADEM_EFORMAT, "checkpoint corrupt: %lu bytes after the end "
+                   "of its state", (unsigned long)(b.size - b.pos));
+    adem_deposit_free(dep);
+    return NULL;
+  }
+  adem_error_clear(err);
+  return dep;
 }

@@ -25,6 +25,7 @@ const char *adem_strerror(adem_status status)
   case ADEM_ENOMEM:  return "out of memory";
   case ADEM_EIO:     return "input/output error";
   case ADEM_EFORMAT: return "file content not in the expected format";
+  case ADEM_EUNSTABLE: return "the simulation went unstable";
   }
   return "unknown status";
 }

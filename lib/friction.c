@@ -37,6 +37,7 @@
 #define M_PI 3.14159265358979323846
 #endif
 
+/* [doc:slip-loss] */
 /*
  * Energy lost in one slipping step of a spring of stiffness k whose
  * history went old -> trial (stretched as if sticking) -> reset (cut back
@@ -62,11 +63,14 @@ double adem_friction_slip_loss(double k, const double *old,
     sum += (old[c] + reset[c]) * (trial[c] - reset[c]);
   return 0.5 * k * sum;
 }
+/* [/doc:slip-loss] */
 
+/* [doc:friction-limit] */
 double adem_friction_limit(const adem_pair *pair, double mu_f, double F_ne)
 {
   return mu_f * fabs(F_ne + 2.0 * pair->F_c);   /* S9 */
 }
+/* [/doc:friction-limit] */
 
 void adem_friction_slide(const adem_pair *pair, double mu_f,
                          const adem_normal *normal,
@@ -79,6 +83,7 @@ void adem_friction_slide(const adem_pair *pair, double mu_f,
   double v_s[3], F[3], F_len, old[3];
   int c;
 
+  /* [doc:slide-trial] */
   /* v_s = v_rel - (v_rel . n) n */
   for (c = 0; c < 3; c++)
     v_s[c] = geom->v_rel[c];
@@ -94,7 +99,9 @@ void adem_friction_slide(const adem_pair *pair, double mu_f,
   for (c = 0; c < 3; c++)
     F[c] = -k_t * delta_t[c] - eta * v_s[c];
   F_len = vec3_norm(F);
+  /* [/doc:slide-trial] */
 
+  /* [doc:slide-cap] */
   out->F_crit = adem_friction_limit(pair, mu_f, normal->F_ne);
   out->k_t = k_t;
   out->slipped = 0;
@@ -112,10 +119,12 @@ void adem_friction_slide(const adem_pair *pair, double mu_f,
     out->slipped = 1;
     out->E_slip = adem_friction_slip_loss(k_t, old, delta_t, trial, 3);
   }
+  /* [/doc:slide-cap] */
   out->E_spring = 0.5 * k_t * vec3_dot(delta_t, delta_t);
 
   for (c = 0; c < 3; c++)
     out->F[c] = F[c];
+  /* [doc:slide-torque] */
   /* Torque on i about its centre: the force acts at r_i n from it;
      on j the force -F acts at -r_j n, giving the same sign. */
   vec3_cross(n, F, out->T_i);
@@ -123,8 +132,10 @@ void adem_friction_slide(const adem_pair *pair, double mu_f,
   out->T_j[1] = out->T_i[1] * geom->r_j;
   out->T_j[2] = out->T_i[2] * geom->r_j;
   vec3_scale(out->T_i, geom->r_i);
+  /* [/doc:slide-torque] */
 }
 
+/* [doc:twist] */
 void adem_friction_twist(const adem_pair *pair, double mu_f,
                          const adem_normal *normal,
                          const adem_contact_geom *geom, double dt,
@@ -161,3 +172,4 @@ void adem_friction_twist(const adem_pair *pair, double mu_f,
     out->T_j[c] = -out->T_i[c];
   }
 }
+/* [/doc:twist] */

@@ -42,6 +42,7 @@
 /* The time step                                                    */
 /* ---------------------------------------------------------------- */
 
+/* [doc:dt-rule] */
 /* T_osc and t_H of one pair (integrate.h); T_osc is infinite without adhesion. */
 static double pair_contact_time(const adem_pair *p, double U0)
 {
@@ -53,6 +54,7 @@ static double pair_contact_time(const adem_pair *p, double U0)
   }
   return T;
 }
+/* [/doc:dt-rule] */
 
 adem_status adem_integrate_contact_time(const adem_world_def *def, double *T,
                                         double *dt_default, adem_error *err)
@@ -258,6 +260,7 @@ static void gather(adem_world *w, double dt, events *total)
     double F[3] = { 0, 0, 0 }, T[3] = { 0, 0, 0 };
     size_t e;
     int c;
+    /* [doc:gather-sum] */
     for (e = w->csr_start[p]; e < w->csr_start[p + 1]; e++) {
       const world_slot *s = &w->slots[w->csr_entry[e] >> 1];
       if ((w->csr_entry[e] & 1) == 0) {   /* p is i */
@@ -272,6 +275,7 @@ static void gather(adem_world *w, double dt, events *total)
         }
       }
     }
+    /* [/doc:gather-sum] */
     if (w->def.wall) {
       world_slot *s = &w->wall[p];
       double gap = w->x[2][p] - w->r[p] - w->def.z_wall;
@@ -314,8 +318,19 @@ static adem_status compute_forces(adem_world *w, double dt, adem_error *err)
   adem_status status;
   if (w->need_rebuild ||
       adem_cells_needs_rebuild(w->cells, w->n, w->x[0], w->x[1], w->x[2])) {
-    if ((status = world_rebuild(w, err)))
-      return status;
+    if ((status = world_rebuild(w, err))) {
+      /* Positions the neighbour search refuses (not finite, through the
+         wall) can only come from a step that did not resolve a contact. */
+      if (status == ADEM_EINVAL && err != NULL) {
+        char detail[ADEM_ERROR_MESSAGE_SIZE];
+        memcpy(detail, err->message, sizeof detail);
+        return adem_error_set(err, ADEM_EUNSTABLE, "unstable at step %lu: %.150s; "
+                              "the time step dt = %g s is likely too large for "
+                              "these parameters", (unsigned long)w->steps, detail,
+                              w->def.dt);
+      }
+      return status == ADEM_EINVAL ? ADEM_EUNSTABLE : status;
+    }
   }
   eval_pairs(w, dt, &ev);
   gather(w, dt, &ev);
@@ -329,6 +344,7 @@ static adem_status compute_forces(adem_world *w, double dt, adem_error *err)
 /* Stepping                                                         */
 /* ---------------------------------------------------------------- */
 
+/* [doc:kick-drift] */
 static void kick(adem_world *w, double half_dt)
 {
   long p, n = (long)w->n;
@@ -365,6 +381,7 @@ static void drift(adem_world *w, double dt)
     w->x[2][p] += w->v[2][p] * dt;
   }
 }
+/* [/doc:kick-drift] */
 
 adem_status adem_integrate_run(adem_world *world, size_t n_steps, adem_error *err)
 {
@@ -384,6 +401,7 @@ adem_status adem_integrate_run(adem_world *world, size_t n_steps, adem_error *er
   } else if (w->need_rebuild && (status = world_rebuild(w, err))) {
     return status;
   }
+  /* [doc:step-loop] */
   for (step = 0; step < n_steps; step++) {
     kick(w, 0.5 * dt);
     drift(w, dt);
@@ -393,5 +411,6 @@ adem_status adem_integrate_run(adem_world *world, size_t n_steps, adem_error *er
     w->steps++;
     w->time = (double)w->steps * dt;
   }
+  /* [/doc:step-loop] */
   return adem_error_clear(err);
 }

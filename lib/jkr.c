@@ -103,6 +103,7 @@ adem_status adem_jkr_pair_effective(double R, double m_eff, double E_eff,
   p.E_eff = E_eff;
   p.G_eff = G_eff;
   p.w = w;
+  /* [doc:pair-scales] */
   if (w > 0) {
     /* S5 */
     p.F_c = 1.5 * M_PI * w * R;
@@ -111,6 +112,7 @@ adem_status adem_jkr_pair_effective(double R, double m_eff, double E_eff,
   } else {
     p.F_c = p.a0 = p.delta_c = 0;
   }
+  /* [/doc:pair-scales] */
   *pair = p;
   return adem_error_clear(err);
 }
@@ -180,6 +182,7 @@ adem_status adem_jkr_pair_wall(double r_i, const adem_material *mat_i,
 /* The dimensionless curve                                             */
 /* ------------------------------------------------------------------ */
 
+/* [doc:parametric] */
 void adem_jkr_parametric(double x, double *d, double *F_hat)
 {
   double s = sqrt(x);             /* x^(1/2) */
@@ -189,7 +192,9 @@ void adem_jkr_parametric(double x, double *d, double *F_hat)
   if (F_hat != NULL)
     *F_hat = 4.0 * x * x * x - 4.0 * x32;
 }
+/* [/doc:parametric] */
 
+/* [doc:solve-t] */
 /* J1's right-hand side h(t) and its derivative. */
 static double h_of_t(double t)
 {
@@ -223,7 +228,9 @@ static double solve_t(double c)
   }
   return t;
 }
+/* [/doc:solve-t] */
 
+/* [doc:invert] */
 /* F_hat and x at a point t of the curve.  F_hat = 4 s^3 (s^3 - 1) with
    s^3 - 1 = (s - 1)(s^2 + s + 1) keeps accuracy near zero load (s = 1). */
 static void curve_at_t(double t, double *F_hat, double *x)
@@ -250,6 +257,7 @@ adem_status adem_jkr_invert(double d, double *F_hat, double *x)
   curve_at_t(solve_t((d + 1.0) / CBRT6), F_hat, x);
   return ADEM_OK;
 }
+/* [/doc:invert] */
 
 adem_status adem_jkr_x_of_force(double F_hat, int branch, double *x)
 {
@@ -277,6 +285,7 @@ adem_status adem_jkr_x_of_force(double F_hat, int branch, double *x)
   return ADEM_OK;
 }
 
+/* [doc:energy] */
 /* P(x) of adem_jkr_energy_hat(): the antiderivative of F_hat dd/dx. */
 static double energy_antiderivative(double x)
 {
@@ -296,11 +305,13 @@ adem_status adem_jkr_energy_hat(double d, double *U_hat)
            - energy_antiderivative(ADEM_JKR_X_FIRST_TOUCH);
   return ADEM_OK;
 }
+/* [/doc:energy] */
 
 /* ------------------------------------------------------------------ */
 /* The look-up table                                                   */
 /* ------------------------------------------------------------------ */
 
+/* [doc:table-layout] */
 /*
  * Layout.  Knots are uniform in u (spacing h), so the interval holding a
  * given u is found by one multiplication, with no search: in a time step
@@ -320,6 +331,7 @@ adem_status adem_jkr_energy_hat(double d, double *U_hat)
  * margin u < 0 a bisection of the monotonic J2.
  */
 #define COEFS 8   /* a, b, c, e for F_hat, then for x */
+/* [/doc:table-layout] */
 
 struct adem_jkr_table {
   size_t n;           /* knots on the physical range */
@@ -360,6 +372,7 @@ static double t_of_u(double u)
   return 0.5 * (lo + hi);
 }
 
+/* [doc:table-lookup] */
 /* The spline at u, which the caller guarantees lies in the knots' span. */
 static void table_lookup(const adem_jkr_table *table, double u,
                          double *F_hat, double *x)
@@ -377,7 +390,9 @@ static void table_lookup(const adem_jkr_table *table, double u,
   if (x != NULL)
     *x = c[4] + s * (c[5] + s * (c[6] + s * c[7]));
 }
+/* [/doc:table-lookup] */
 
+/* [doc:table-measure] */
 /* Measures the error at the midpoint of every physical interval. */
 static void table_measure(adem_jkr_table *table)
 {
@@ -393,6 +408,7 @@ static void table_measure(adem_jkr_table *table)
   table->info.max_error_F = err_F;
   table->info.max_error_x = err_x;
 }
+/* [/doc:table-measure] */
 
 /* Horner coefficients of one interval from end values and derivatives. */
 static void hermite(double y0, double y1, double p0, double p1, double *c)
@@ -469,6 +485,7 @@ adem_jkr_table *adem_jkr_table_alloc(size_t n, double d_max, adem_error *err)
   table->inv_h = 1.0 / table->h;
   table->u_first = -(double)TABLE_MARGIN * table->h;
 
+  /* [doc:table-knots] */
   /* Knots uniform in u, each an exact point of the curve. */
   for (k = 0; k < n_all; k++) {
     double t;
@@ -479,6 +496,7 @@ adem_jkr_table *adem_jkr_table_alloc(size_t n, double d_max, adem_error *err)
   }
   table->d[TABLE_MARGIN] = -1.0;              /* exact ends of the range */
   table->d[TABLE_MARGIN + n - 1] = d_max;
+  /* [/doc:table-knots] */
 
   /* GSL reports failure through its handler, which by default aborts; a
      library must not, so the handler is off while GSL builds. */
@@ -526,6 +544,7 @@ void adem_jkr_table_knots(const adem_jkr_table *table, const double **d,
     *x = table->x + TABLE_MARGIN;
 }
 
+/* [doc:table-eval] */
 adem_status adem_jkr_table_eval(const adem_jkr_table *table, double d,
                                 double *F_hat, double *x)
 {
@@ -538,11 +557,13 @@ adem_status adem_jkr_table_eval(const adem_jkr_table *table, double d,
   table_lookup(table, u, F_hat, x);
   return ADEM_OK;
 }
+/* [/doc:table-eval] */
 
 /* ------------------------------------------------------------------ */
 /* The contact law                                                     */
 /* ------------------------------------------------------------------ */
 
+/* [doc:force] */
 int adem_jkr_force(const adem_jkr_table *table, const adem_pair *pair,
                    adem_break_rule rule, double delta, int was_in_contact,
                    double *F_ne, double *a)
@@ -581,6 +602,7 @@ int adem_jkr_force(const adem_jkr_table *table, const adem_pair *pair,
   *a = pair->a0 * x;
   return 1;
 }
+/* [/doc:force] */
 
 double adem_jkr_energy(const adem_pair *pair, double delta, int in_contact)
 {
@@ -596,6 +618,7 @@ double adem_jkr_energy(const adem_pair *pair, double delta, int in_contact)
   return pair->F_c * pair->delta_c * U_hat;
 }
 
+/* [doc:damping] */
 double adem_jkr_stiffness(const adem_pair *pair, double a)
 {
   return (4.0 / 3.0) * pair->E_eff * a;
@@ -620,3 +643,4 @@ void adem_jkr_normal(const adem_jkr_table *table, const adem_pair *pair,
   }
   out->F_n = out->F_ne + out->F_nd;
 }
+/* [/doc:damping] */

@@ -31,6 +31,7 @@ libadem = library('adem', adem_sources,
 
 install_headers(adem_headers, version_h, subdir : 'adem')
 
+# [doc:dependency]
 adem_dep = declare_dependency(
   link_with : libadem,
   include_directories : adem_inc,
@@ -43,3 +44,4 @@ pkg.generate(libadem,
   description : 'Adhesive discrete-element simulation (JKR contact mechanics)',
   subdirs : [],
   requires : ['gsl'])
+# [/doc:dependency]

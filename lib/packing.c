@@ -45,6 +45,7 @@ static int is_finite(double v)
 /* The volume of a sphere between two planes                           */
 /* ------------------------------------------------------------------ */
 
+/* [doc:slab-volume] */
 double adem_packing_sphere_slab_volume(double r, double z_c, double z_lo,
                                        double z_hi)
 {
@@ -75,6 +76,7 @@ double adem_packing_sphere_slab_volume(double r, double z_c, double z_lo,
   t = r + b;
   return M_PI * (b - a) * (p * q + s * t + 0.5 * (p * t + q * s)) / 3.0;
 }
+/* [/doc:slab-volume] */
 
 /* ------------------------------------------------------------------ */
 /* Shared checks                                                       */

@@ -136,6 +136,7 @@ adem_status adem_model_validate(const adem_model *model, const char *name,
   return ADEM_OK;
 }
 
+/* [doc:alpha-fit] */
 adem_status adem_model_alpha_from_restitution(double e_n, double *alpha_n,
                                               adem_error *err)
 {
@@ -149,3 +150,4 @@ adem_status adem_model_alpha_from_restitution(double e_n, double *alpha_n,
   *alpha_n = gsl_poly_eval(c, 7, e_n);
   return adem_error_clear(err);
 }
+/* [/doc:alpha-fit] */

@@ -24,6 +24,7 @@
 #include "adem/rolling.h"
 #include "vec3.h"
 
+/* [doc:rolling-stiffness] */
 double adem_rolling_stiffness(const adem_pair *pair, double a)
 {
   double x;
@@ -32,6 +33,7 @@ double adem_rolling_stiffness(const adem_pair *pair, double a)
   x = a / pair->a0;
   return 4.0 * pair->F_c * x * sqrt(x);   /* S8 */
 }
+/* [/doc:rolling-stiffness] */
 
 void adem_rolling_resist(const adem_pair *pair, double theta_crit,
                          const adem_normal *normal,
@@ -45,6 +47,7 @@ void adem_rolling_resist(const adem_pair *pair, double theta_crit,
   double v_L[3], old[3], xi_len;
   int c;
 
+  /* [doc:rolling-resist] */
   /* S6: v_L = -R (Omega_i - Omega_j) x n */
   vec3_cross(geom->omega_rel, n, v_L);
   vec3_scale(v_L, -R);
@@ -76,4 +79,5 @@ void adem_rolling_resist(const adem_pair *pair, double theta_crit,
   out->T_j[0] = -out->T_i[0];
   out->T_j[1] = -out->T_i[1];
   out->T_j[2] = -out->T_i[2];
+  /* [/doc:rolling-resist] */
 }

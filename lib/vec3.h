@@ -42,6 +42,7 @@ static inline void vec3_axpy(double s, const double x[3], double y[3])
   y[2] += s * x[2];
 }
 
+/* [doc:tangent-plane] */
 /*
  * Rotates a stored tangential history vector v into the tangent plane of
  * the current normal n, keeping its length (physics.md 3): remove the
@@ -61,5 +62,6 @@ static inline void vec3_to_tangent_plane(double v[3], const double n[3])
   else
     v[0] = v[1] = v[2] = 0;
 }
+/* [/doc:tangent-plane] */
 
 #endif /* ADEM_VEC3_H */

@@ -18,6 +18,7 @@
 #include "adem/integrate.h"
 #include "adem/world.h"
 #include "internal.h"
+#include "blob.h"
 #include "world_impl.h"
 
 #ifndef M_PI
@@ -39,6 +40,7 @@ adem_world_def adem_world_def_default(void)
   d.dt = 0;                   /* default rule, physics.md 7 */
   d.skin = 0;                 /* 0.1 r_max */
   d.threads = 0;
+  d.unchecked_dt = 0;
   return d;
 }
 
@@ -87,7 +89,10 @@ adem_status adem_world_def_validate(const adem_world_def *def, adem_error *err)
     return adem_error_set(err, ADEM_EINVAL, "dt = %g is out of range: the time "
                           "step (s) must be >= 0 (0: the default rule) and finite",
                           def->dt);
-  if (def->dt > 0)
+  if (def->unchecked_dt != 0 && def->unchecked_dt != 1)
+    return adem_error_set(err, ADEM_EINVAL, "unchecked_dt = %d is out of range: "
+                          "it must be 0 or 1", def->unchecked_dt);
+  if (def->dt > 0 && !def->unchecked_dt)
     return adem_integrate_dt_check(def, def->dt, err);
   return adem_error_clear(err);
 }
@@ -173,6 +178,16 @@ adem_world *adem_world_alloc(const adem_world_def *def, adem_error *err)
   w->need_rebuild = 1;
   adem_error_clear(err);
   return w;
+}
+
+adem_status adem_world_set_threads(adem_world *world, int threads,
+                                   adem_error *err)
+{
+  if (threads < 0)
+    return adem_error_set(err, ADEM_EINVAL, "threads = %d is out of range: it "
+                          "must be >= 0 (0: OpenMP's default)", threads);
+  world->def.threads = threads;
+  return adem_error_clear(err);
 }
 
 const adem_world_def *adem_world_get_def(const adem_world *world)
@@ -414,6 +429,7 @@ adem_status world_rebuild(adem_world *w, adem_error *err)
     w->cap_spare = cap;
   }
   fresh = w->slots_spare;
+  /* [doc:merge] */
   /* Merge: both lists are sorted by (i, j). */
   for (k = 0; k < n_pairs; k++) {
     size_t i = pairs[k].i, j = pairs[k].j;
@@ -434,6 +450,7 @@ adem_status world_rebuild(adem_world *w, adem_error *err)
   }
   for (; old < w->n_slots; old++)
     world_retire_slot(w, &w->slots[old]);
+  /* [/doc:merge] */
 
   swap = w->slots;
   w->slots = fresh;
@@ -566,4 +583,93 @@ void adem_world_momentum(const adem_world *world, double p[3])
     for (i = 0; i < world->n; i++)
       p[c] += world->m[i] * world->v[c][i];
   }
+}
+
+/* ---------------------------------------------------------------- */
+/* Checkpoints                                                      */
+/* ---------------------------------------------------------------- */
+
+void world_save(const adem_world *w, void *writer)
+{
+  blob_writer *b = writer;
+  int c;
+  blob_put(b, &w->n, sizeof w->n);
+  blob_put(b, &w->n_slots, sizeof w->n_slots);
+  blob_put(b, &w->time, sizeof w->time);
+  blob_put(b, &w->steps, sizeof w->steps);
+  blob_put(b, &w->forces_valid, sizeof w->forces_valid);
+  blob_put(b, &w->stats, sizeof w->stats);
+  blob_put(b, w->diss_retired, sizeof w->diss_retired);
+  blob_put(b, &w->removed, sizeof w->removed);
+  for (c = 0; c < 3; c++) {
+    blob_put(b, w->x[c], w->n * sizeof(double));
+    blob_put(b, w->v[c], w->n * sizeof(double));
+    blob_put(b, w->omega[c], w->n * sizeof(double));
+    blob_put(b, w->force[c], w->n * sizeof(double));
+    blob_put(b, w->torque[c], w->n * sizeof(double));
+  }
+  blob_put(b, w->r, w->n * sizeof(double));
+  blob_put(b, w->wall, w->n * sizeof(world_slot));
+  blob_put(b, w->slots, w->n_slots * sizeof(world_slot));
+}
+
+adem_status world_load(adem_world *w, void *reader, adem_error *err)
+{
+  blob_reader *b = reader;
+  size_t n = 0, n_slots = 0, i;
+  int c, ok = 1;
+  if (!blob_get(b, &n, sizeof n) || !blob_get(b, &n_slots, sizeof n_slots))
+    return adem_error_set(err, ADEM_EFORMAT, "checkpoint truncated in the world header");
+  /* Sizes must be consistent with what is left before anything is allocated. */
+  if (n > (b->size - b->pos) / (16 * sizeof(double)) ||
+      n_slots > (b->size - b->pos) / sizeof(world_slot))
+    return adem_error_set(err, ADEM_EFORMAT, "checkpoint corrupt: %lu particles "
+                          "and %lu pairs do not fit in its %lu bytes",
+                          (unsigned long)n, (unsigned long)n_slots,
+                          (unsigned long)b->size);
+  if (reserve_particles(w, n + 1) ||
+      (n_slots > w->cap_slots &&
+       !grow((void **)&w->slots, sizeof(world_slot), n_slots + 16)))
+    return adem_error_set(err, ADEM_ENOMEM, "out of memory restoring %lu particles",
+                          (unsigned long)n);
+  if (n_slots > w->cap_slots)
+    w->cap_slots = n_slots + 16;
+  ok = blob_get(b, &w->time, sizeof w->time) &&
+       blob_get(b, &w->steps, sizeof w->steps) &&
+       blob_get(b, &w->forces_valid, sizeof w->forces_valid) &&
+       blob_get(b, &w->stats, sizeof w->stats) &&
+       blob_get(b, w->diss_retired, sizeof w->diss_retired) &&
+       blob_get(b, &w->removed, sizeof w->removed);
+  for (c = 0; ok && c < 3; c++)
+    ok = blob_get(b, w->x[c], n * sizeof(double)) &&
+         blob_get(b, w->v[c], n * sizeof(double)) &&
+         blob_get(b, w->omega[c], n * sizeof(double)) &&
+         blob_get(b, w->force[c], n * sizeof(double)) &&
+         blob_get(b, w->torque[c], n * sizeof(double));
+  ok = ok && blob_get(b, w->r, n * sizeof(double)) &&
+       blob_get(b, w->wall, n * sizeof(world_slot)) &&
+       blob_get(b, w->slots, n_slots * sizeof(world_slot));
+  if (!ok)
+    return adem_error_set(err, ADEM_EFORMAT, "checkpoint truncated in the world state");
+  for (i = 0; i < n; i++) {
+    double r = w->r[i];
+    if (!(r >= w->def.r_min && r <= w->def.r_max))
+      return adem_error_set(err, ADEM_EFORMAT, "checkpoint corrupt: particle %lu "
+                            "has radius %g m outside [%g, %g]", (unsigned long)i, r,
+                            w->def.r_min, w->def.r_max);
+    /* exactly as adem_world_add() computes them */
+    w->m[i] = w->def.material.rho * (4.0 / 3.0) * M_PI * r * r * r;
+    w->inv_m[i] = 1.0 / w->m[i];
+    w->inv_I[i] = 1.0 / (0.4 * w->m[i] * r * r);
+  }
+  for (i = 0; i < n_slots; i++)
+    if (w->slots[i].i >= n || w->slots[i].j >= n || w->slots[i].i >= w->slots[i].j)
+      return adem_error_set(err, ADEM_EFORMAT, "checkpoint corrupt: pair %lu is "
+                            "(%lu, %lu) with %lu particles", (unsigned long)i,
+                            (unsigned long)w->slots[i].i, (unsigned long)w->slots[i].j,
+                            (unsigned long)n);
+  w->n = n;
+  w->n_slots = n_slots;
+  w->need_rebuild = 1;
+  return ADEM_OK;
 }

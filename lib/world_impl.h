@@ -77,4 +77,16 @@ double world_slot_stored_energy(const world_slot *s);
 /* Rebuilds the pair list, carrying histories over.  Serial. */
 adem_status world_rebuild(adem_world *w, adem_error *err);
 
+/*
+ * The whole dynamic state of a world, byte for byte (checkpoints,
+ * deposit.c): particles, forces (velocity Verlet's next half-kick needs
+ * them), every pair-list slot and wall slot with its history and
+ * dissipation, counters, time.  world_load() fills a world freshly made
+ * from the same definition and with no particles; the pair list is
+ * rebuilt at the next step (which slots a rebuild keeps does not change
+ * the dynamics: see world.c).
+ */
+void world_save(const adem_world *w, void *writer);
+adem_status world_load(adem_world *w, void *reader, adem_error *err);
+
 #endif /* ADEM_WORLD_IMPL_H */

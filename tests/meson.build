@@ -54,3 +54,21 @@ test('adem-table', bash,
 test('adem-collide', bash,
   args : [files('test_adem_collide.sh'), adem_collide_exe],
   suite : 'unit', timeout : 120)
+
+# adem-analyze (tools/adem-analyze.c): the numbers of adem-deposit's own
+# analysis from its file, custom slabs, the profile CSV, and hostile
+# inputs (empty, random, truncated, foreign, damaged copies made by
+# h5_mutate.c, which uses HDF5 only) each refused with exit 1.
+h5_mutate_exe = executable('h5_mutate', 'h5_mutate.c',
+  dependencies : [hdf5_dep])
+test('adem-analyze', bash,
+  args : [files('test_adem_analyze.sh'), adem_analyze_exe, adem_deposit_exe,
+          h5_mutate_exe],
+  suite : 'unit', timeout : 120)
+
+# Checkpoint and restart (adem-deposit --resume): kill -9, resume, and the
+# result bit for bit as the run never interrupted (h5_same compares the
+# state datasets); SIGTERM, refused changes, the instability guard.
+h5_same_exe = executable('h5_same', 'h5_same.c', dependencies : [hdf5_dep])
+test('resume', bash, args : [files('test_resume.sh'), adem_deposit_exe, h5_same_exe],
+     suite : 'unit', timeout : 300, is_parallel : false)

@@ -39,7 +39,7 @@ static adem_deposit *run_small(int threads, unsigned long seed, size_t N, double
 
 START_TEST(test_small_deposition)
 {
-  adem_deposit *dep = run_small(0, 2385, 150, 40e-6);
+  adem_deposit *dep = run_small(1, 2385, 150, 40e-6);
   const adem_world *w = adem_deposit_world_const(dep);
   adem_deposit_progress p = adem_deposit_get_progress(dep);
   adem_world_view view = adem_world_get_view(w);
@@ -119,6 +119,109 @@ START_TEST(test_reproducible_and_thread_independent)
 }
 END_TEST
 
+static void run_to_end(adem_deposit *dep)
+{
+  adem_error err;
+  while (adem_deposit_get_progress(dep).end == ADEM_DEPOSIT_RUNNING)
+    ck_assert_int_eq(adem_deposit_advance(dep, 50000, &err), ADEM_OK);
+}
+
+START_TEST(test_checkpoint_bitwise)
+{
+  /* Stop at an odd step (mid release interval, mid check period), save,
+     throw the run away, load, finish: the same final state, bit for bit,
+     as the run never interrupted. */
+  adem_world_def w;
+  adem_deposit_def d;
+  adem_deposit *a, *b, *c;
+  adem_error err;
+  void *data;
+  size_t size;
+  adem_world_view va, vc;
+  int k;
+  small_case(&w, &d);
+  w.threads = 1;
+  d.N = 80;
+  d.H = 25e-6;
+  d.seed = 2385;
+  a = adem_deposit_alloc(&w, &d, &err);
+  run_to_end(a);
+
+  b = adem_deposit_alloc(&w, &d, &err);
+  ck_assert_int_eq(adem_deposit_advance(b, 23457, &err), ADEM_OK);
+  ck_assert_int_eq(adem_deposit_save(b, &data, &size, &err), ADEM_OK);
+  adem_deposit_free(b);
+  c = adem_deposit_load(data, size, &err);
+  ck_assert_msg(c != NULL, "%s", err.message);
+  run_to_end(c);
+
+  va = adem_world_get_view(adem_deposit_world_const(a));
+  vc = adem_world_get_view(adem_deposit_world_const(c));
+  ck_assert_uint_eq(va.n, vc.n);
+  ck_assert_uint_eq(adem_world_steps(adem_deposit_world_const(a)),
+                    adem_world_steps(adem_deposit_world_const(c)));
+  for (k = 0; k < 3; k++) {
+    ck_assert(memcmp(va.x[k], vc.x[k], va.n * sizeof(double)) == 0);
+    ck_assert(memcmp(va.v[k], vc.v[k], va.n * sizeof(double)) == 0);
+    ck_assert(memcmp(va.omega[k], vc.omega[k], va.n * sizeof(double)) == 0);
+  }
+  free(data);
+  adem_deposit_free(a);
+  adem_deposit_free(c);
+}
+END_TEST
+
+START_TEST(test_checkpoint_refused)
+{
+  adem_world_def w;
+  adem_deposit_def d;
+  adem_deposit *dep;
+  adem_error err;
+  unsigned char *data, *copy;
+  size_t size;
+  small_case(&w, &d);
+  w.threads = 1;
+  d.N = 20;
+  dep = adem_deposit_alloc(&w, &d, &err);
+  ck_assert_int_eq(adem_deposit_advance(dep, 5000, &err), ADEM_OK);
+  ck_assert_int_eq(adem_deposit_save(dep, (void **)&data, &size, &err), ADEM_OK);
+  adem_deposit_free(dep);
+  copy = malloc(size);
+
+  /* truncated anywhere: refused, never a crash */
+  {
+    size_t cut[] = { 0, 7, 60, size / 3, size / 2, size - 1 };
+    size_t k;
+    for (k = 0; k < sizeof cut / sizeof cut[0]; k++) {
+      ck_assert_ptr_null(adem_deposit_load(data, cut[k], &err));
+      ck_assert_int_eq(err.status, ADEM_EFORMAT);
+    }
+  }
+  /* not a checkpoint */
+  memcpy(copy, data, size);
+  copy[0] = 'X';
+  ck_assert_ptr_null(adem_deposit_load(copy, size, &err));
+  ck_assert_ptr_nonnull(strstr(err.message, "not an adem checkpoint"));
+  /* another version */
+  memcpy(copy, data, size);
+  copy[12] = '9';   /* first character of the version string */
+  ck_assert_ptr_null(adem_deposit_load(copy, size, &err));
+  ck_assert_ptr_nonnull(strstr(err.message, "written by adem"));
+  free(copy);
+  /* trailing garbage */
+  copy = calloc(size + 8, 1);
+  memcpy(copy, data, size);
+  ck_assert_ptr_null(adem_deposit_load(copy, size + 8, &err));
+  ck_assert_ptr_nonnull(strstr(err.message, "after the end"));
+  /* and the intact buffer loads */
+  dep = adem_deposit_load(data, size, &err);
+  ck_assert_msg(dep != NULL, "%s", err.message);
+  adem_deposit_free(dep);
+  free(copy);
+  free(data);
+}
+END_TEST
+
 START_TEST(test_validation)
 {
   adem_world_def w;
@@ -185,6 +288,8 @@ static Suite *deposit_suite(void)
   tcase_add_test(tc, test_resolve_and_adhesion_number);
   tcase_add_test(tc, test_small_deposition);
   tcase_add_test(tc, test_reproducible_and_thread_independent);
+  tcase_add_test(tc, test_checkpoint_bitwise);
+  tcase_add_test(tc, test_checkpoint_refused);
   suite_add_tcase(s, tc);
   return s;
 }

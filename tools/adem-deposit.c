@@ -31,6 +31,7 @@
 
 #include "cli.h"
 #include "config.h"
+#include "h5in.h"
 #include "h5out.h"
 
 /* P(Z) is reported for Z = 0 ... Z_BINS - 2, and Z >= Z_BINS - 1 together. */
@@ -38,6 +39,7 @@
 
 typedef struct {
   int print_config, quiet, json;
+  const char *resume;          /* --resume CHECKPOINT, or NULL */
 } options;
 
 static volatile sig_atomic_t interrupted = 0;
@@ -65,6 +67,10 @@ static void print_help(void)
     "Options:\n"
     "  -c, --config FILE   read 'key = value' lines from FILE (# comments);\n"
     "                      key=value arguments override it\n"
+    "      --resume CKPT   continue the run saved in the checkpoint CKPT; only\n"
+    "                      output, threads, checkpoint* and snapshot_every may\n"
+    "                      be changed (key=value); the result is the same, bit\n"
+    "                      for bit, as that of the run never interrupted\n"
     "  -o, --output FILE   the HDF5 result (same as output=FILE)\n"
     "      --print-config  print the resolved configuration (every key) in\n"
     "                      the file format and exit without running\n"
@@ -80,8 +86,18 @@ static void print_help(void)
     "  adem-deposit U0=10 -o fast.h5               # a dense packing\n"
     "  adem-deposit --print-config > run.cfg; adem-deposit -c run.cfg\n"
     "\n"
-    "Exit status: 0 done; 1 the run or the output failed (no output file is\n"
-    "left behind); 2 bad command line or configuration (nothing was run).\n");
+    "Checkpoints: every checkpoint_seconds of wall time (600) or checkpoint_every\n"
+    "steps the whole state is written to the checkpoint file (default: the\n"
+    "output's name with .ckpt.h5), atomically: the previous one stays intact\n"
+    "until the new one is complete.  SIGINT or SIGTERM: the current steps are\n"
+    "finished, a checkpoint is written, and the run stops with a message saying\n"
+    "how to resume.  After a complete run the checkpoint is removed.  If the run\n"
+    "goes unstable (NaN, overlap > 0.5 r_p, speed > 100 U0) it stops and leaves\n"
+    "its state in <checkpoint>.failed for inspection.\n"
+    "\n"
+    "Exit status: 0 done; 1 the run or the output failed, or was interrupted\n"
+    "(no output file is left behind); 2 bad command line or configuration\n"
+    "(nothing was run).\n");
 }
 
 /* ---------------------------------------------------------------- */
@@ -438,6 +454,23 @@ static int write_xdmf(const char *h5, size_t n)
 /* The summary                                                      */
 /* ---------------------------------------------------------------- */
 
+/* Writes text as a JSON string, quotes included: a file name may hold '"',
+   '\\' or control characters, which JSON requires to be escaped. */
+static void json_string(FILE *out, const char *text)
+{
+  const unsigned char *c;
+  fputc('"', out);
+  for (c = (const unsigned char *)text; *c; c++) {
+    if (*c == '"' || *c == '\\')
+      fprintf(out, "\\%c", *c);
+    else if (*c < 0x20)
+      fprintf(out, "\\u%04x", (unsigned)*c);
+    else
+      fputc(*c, out);
+  }
+  fputc('"', out);
+}
+
 static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *dep,
                           const analysis *a, double wall_time, double psteps,
                           const char *path, int json)
@@ -448,8 +481,9 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
   double Ad = adem_deposit_adhesion_number(&cfg->world, &cfg->deposit);
   size_t k;
   if (json) {
-    fprintf(out, "{\n  \"adem_version\": \"%s\",\n  \"output\": \"%s\",\n",
-            adem_version(), path);
+    fprintf(out, "{\n  \"adem_version\": \"%s\",\n  \"output\": ", adem_version());
+    json_string(out, path);
+    fprintf(out, ",\n");
     fprintf(out, "  \"N\": %lu,\n  \"Ad\": %.6g,\n  \"dt\": %.6g,\n  \"steps\": %lu,\n",
             (unsigned long)cfg->deposit.N, Ad, adem_world_dt(w),
             (unsigned long)adem_world_steps(w));
@@ -464,8 +498,9 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
                 (double)a->Z_hist[k] / (double)a->zstats.n_in_slab);
       fprintf(out, "],\n");
     } else {
-      fprintf(out, "  \"phi\": null,\n  \"Z\": null,\n  \"slab_note\": \"%s\",\n",
-              a->slab_note);
+      fprintf(out, "  \"phi\": null,\n  \"Z\": null,\n  \"slab_note\": ");
+      json_string(out, a->slab_note);
+      fprintf(out, ",\n");
     }
     fprintf(out, "  \"contacts\": %lu,\n  \"wall_contacts\": %lu,\n",
             (unsigned long)s.contacts, (unsigned long)s.wall_contacts);
@@ -509,29 +544,252 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
 /* main                                                             */
 /* ---------------------------------------------------------------- */
 
-static int parse_options(int argc, char **argv, run_config *cfg, options *o)
+/* Long options without a short form get values above any character, so
+   that optopt tells a short option from a long one in messages. */
+enum { OPT_PRINT_CONFIG = 256, OPT_HELP_CONFIG, OPT_JSON, OPT_RESUME };
+
+/* ---------------------------------------------------------------- */
+/* Checkpoints                                                      */
+/* ---------------------------------------------------------------- */
+
+/*
+ * A checkpoint is an HDF5 file holding the configuration text, the
+ * library's byte-exact state buffer (adem_deposit_save()) as the dataset
+ * "state", and the snapshots taken so far.  It is written like every
+ * output: in memory, then atomically over the previous checkpoint, which
+ * therefore stays intact until the new one is complete.
+ */
+static int write_checkpoint(const run_config *cfg, const adem_deposit *dep,
+                            const snapshots *snaps)
 {
+  const adem_world *w = adem_deposit_world_const(dep);
+  void *state = NULL;
+  size_t size = 0, k, rows = 0;
+  adem_error err;
+  hid_t file;
+  char *text;
+  int failed;
+  double *times = NULL, *x = NULL;
+  unsigned long long *step = NULL, *count = NULL;
+
+  if (adem_deposit_save(dep, &state, &size, &err)) {
+    cli_error("checkpoint: %s", err.message);
+    return CLI_EXIT_FAILURE;
+  }
+  for (k = 0; k < snaps->count; k++)
+    rows += snaps->items[k].n;
+  text = config_text(cfg);
+  file = h5out_create();
+  times = malloc((snaps->count + 1) * sizeof *times);
+  step = malloc((snaps->count + 1) * sizeof *step);
+  count = malloc((snaps->count + 1) * sizeof *count);
+  x = malloc((3 * rows + 1) * sizeof *x);
+  failed = file < 0 || !text || !times || !step || !count || !x;
+  if (!failed) {
+    size_t at = 0;
+    for (k = 0; k < snaps->count; k++) {
+      times[k] = snaps->items[k].time;
+      step[k] = snaps->items[k].steps;
+      count[k] = snaps->items[k].n;
+      memcpy(x + 3 * at, snaps->items[k].x, 3 * snaps->items[k].n * sizeof *x);
+      at += snaps->items[k].n;
+    }
+    failed = h5out_attr_text(file, "creator", "adem-deposit checkpoint") ||
+             h5out_attr_text(file, "adem_version", adem_version()) ||
+             h5out_attr_text(file, "configuration", text) ||
+             h5out_attr_u64(file, "steps", adem_world_steps(w)) ||
+             h5out_attr_double(file, "time", adem_world_time(w)) ||
+             h5out_bytes(file, "state", state, size, "adem_deposit_save() buffer: "
+                         "the complete state, byte for byte") ||
+             h5out_u64s(file, "snapshot_step", step, snaps->count, 1, NULL) ||
+             h5out_doubles(file, "snapshot_time", times, snaps->count, 1, "s", NULL) ||
+             h5out_u64s(file, "snapshot_count", count, snaps->count, 1, NULL) ||
+             h5out_doubles(file, "snapshot_position", x, rows, 3, "m",
+                           "the snapshots' positions, one after another");
+  }
+  free(state);
+  free(text);
+  free(times);
+  free(step);
+  free(count);
+  free(x);
+  if (file < 0) {
+    cli_error("checkpoint: cannot create it in memory");
+    return CLI_EXIT_FAILURE;
+  }
+  return h5out_commit(file, failed, "checkpoint", cfg->checkpoint);
+}
+
+/* What a checkpoint holds, read back. */
+typedef struct {
+  char *configuration;
+  unsigned char *state;
+  size_t size;
+  snapshots snaps;
+} checkpoint;
+
+static void checkpoint_free(checkpoint *c)
+{
+  free(c->configuration);
+  free(c->state);
+  snapshots_free(&c->snaps);
+}
+
+static int read_checkpoint(const char *path, checkpoint *c)
+{
+  h5in_file f;
+  char *creator = NULL;
+  unsigned long long *state = NULL, *step = NULL, *count = NULL;
+  double *times = NULL, *x = NULL;
+  size_t rows, n_snap = 0, n_x = 0, k, at = 0;
+  int ok;
+  memset(c, 0, sizeof *c);
+  if (h5in_open(&f, path) != 0) {
+    cli_error("--resume: %s", f.error);
+    return CLI_EXIT_FAILURE;
+  }
+  ok = h5in_attr_text(&f, "/", "creator", &creator) == 0;
+  if (ok && strcmp(creator, "adem-deposit checkpoint") != 0) {
+    snprintf(f.error, sizeof f.error, "'%s' was written by '%s', not as an "
+             "adem-deposit checkpoint", path, creator);
+    ok = 0;
+  }
+  ok = ok && h5in_attr_text(&f, "/", "configuration", &c->configuration) == 0 &&
+       h5in_u64s(&f, "/state", NULL, &c->size, &state) == 0 &&
+       h5in_u64s(&f, "/snapshot_step", NULL, &n_snap, &step) == 0 &&
+       h5in_u64s(&f, "/snapshot_count", &n_snap, &rows, &count) == 0 &&
+       h5in_doubles(&f, "/snapshot_time", 1, &n_snap, &rows, &times) == 0 &&
+       h5in_doubles(&f, "/snapshot_position", 3, NULL, &n_x, &x) == 0;
+  if (ok) {
+    c->state = malloc(c->size + 1);
+    c->snaps.items = malloc((n_snap + 1) * sizeof *c->snaps.items);
+    ok = c->state && c->snaps.items;
+    for (k = 0; ok && k < c->size; k++) {
+      if (state[k] > 255) {
+        snprintf(f.error, sizeof f.error, "'%s': dataset /state holds %llu, not a "
+                 "byte", path, state[k]);
+        ok = 0;
+      }
+      c->state[k] = (unsigned char)state[k];
+    }
+    for (k = 0; ok && k < n_snap; k++) {
+      snapshot *sn = &c->snaps.items[k];
+      if (count[k] > n_x - at) {
+        snprintf(f.error, sizeof f.error, "'%s': the snapshots hold more positions "
+                 "than /snapshot_position has", path);
+        ok = 0;
+        break;
+      }
+      sn->n = (size_t)count[k];
+      sn->steps = (size_t)step[k];
+      sn->time = times[k];
+      sn->x = malloc((3 * sn->n + 1) * sizeof *sn->x);
+      if (sn->x == NULL) {
+        ok = 0;
+        break;
+      }
+      memcpy(sn->x, x + 3 * at, 3 * sn->n * sizeof *sn->x);
+      at += sn->n;
+      c->snaps.count = k + 1;
+    }
+    c->snaps.cap = n_snap + 1;
+  }
+  if (!ok)
+    cli_error("--resume: %s", f.error[0] ? f.error : "out of memory");
+  h5in_close(&f);
+  free(creator);
+  free(state);
+  free(step);
+  free(count);
+  free(times);
+  free(x);
+  if (!ok) {
+    checkpoint_free(c);
+    return CLI_EXIT_FAILURE;
+  }
+  return 0;
+}
+
+/*
+ * Keys that may change on --resume: they do not touch the simulation
+ * (threads cannot change a result: world.h).  Every other key must be
+ * as the checkpoint has it.
+ */
+static int key_may_change(const char *line)
+{
+  static const char *const keys[] = { "output", "threads", "checkpoint",
+                                      "checkpoint_every", "checkpoint_seconds",
+                                      "snapshot_every" };
+  size_t k, len;
+  for (k = 0; k < sizeof keys / sizeof keys[0]; k++) {
+    len = strlen(keys[k]);
+    if (strncmp(line, keys[k], len) == 0 && (line[len] == ' ' || line[len] == '='))
+      return 1;
+  }
+  return 0;
+}
+
+/* Compares two resolved configurations line by line (config_print()). */
+static int same_run(const run_config *saved, const run_config *now)
+{
+  char *a = config_text(saved), *b = config_text(now), *la, *lb, *sa, *sb;
+  int same = 1;
+  if (a == NULL || b == NULL) {
+    free(a);
+    free(b);
+    cli_error("out of memory comparing configurations");
+    return 0;
+  }
+  la = strtok_r(a, "\n", &sa);
+  lb = strtok_r(b, "\n", &sb);
+  while (la && lb) {
+    if (strcmp(la, lb) != 0 && !key_may_change(la)) {
+      cli_error("--resume: the checkpoint was made with '%s' but this run has '%s'; "
+                "only output, threads, checkpoint, checkpoint_every, "
+                "checkpoint_seconds and snapshot_every may change", la, lb);
+      same = 0;
+      break;
+    }
+    la = strtok_r(NULL, "\n", &sa);
+    lb = strtok_r(NULL, "\n", &sb);
+  }
+  free(a);
+  free(b);
+  return same;
+}
+
+/* ---------------------------------------------------------------- */
+/* main                                                             */
+/* ---------------------------------------------------------------- */
+
+static int parse_options(int argc, char **argv, run_config *cfg, options *o,
+                         checkpoint *ckpt)
+{
+  static const char short_options[] = ":c:o:qhV";
   static const struct option long_options[] = {
     { "config", required_argument, NULL, 'c' },
     { "output", required_argument, NULL, 'o' },
-    { "print-config", no_argument, NULL, 'P' },
-    { "help-config", no_argument, NULL, 'K' },
-    { "json", no_argument, NULL, 'J' },
+    { "resume", required_argument, NULL, OPT_RESUME },
+    { "print-config", no_argument, NULL, OPT_PRINT_CONFIG },
+    { "help-config", no_argument, NULL, OPT_HELP_CONFIG },
+    { "json", no_argument, NULL, OPT_JSON },
     { "quiet", no_argument, NULL, 'q' },
     { "help", no_argument, NULL, 'h' },
     { "version", no_argument, NULL, 'V' },
     { NULL, 0, NULL, 0 }
   };
   const char *config_file = NULL, *output = NULL;
+  run_config saved;
   int c, status, i;
   opterr = 0;
-  while ((c = getopt_long(argc, argv, ":c:o:qhV", long_options, NULL)) != -1) {
+  while ((c = getopt_long(argc, argv, short_options, long_options, NULL)) != -1) {
     switch (c) {
     case 'c': config_file = optarg; break;
     case 'o': output = optarg; break;
-    case 'P': o->print_config = 1; break;
-    case 'K': config_print_help(stdout); exit(CLI_EXIT_OK);
-    case 'J': o->json = 1; break;
+    case OPT_RESUME: o->resume = optarg; break;
+    case OPT_PRINT_CONFIG: o->print_config = 1; break;
+    case OPT_HELP_CONFIG: config_print_help(stdout); exit(CLI_EXIT_OK);
+    case OPT_JSON: o->json = 1; break;
     case 'q': o->quiet = 1; break;
     case 'h': print_help(); exit(CLI_EXIT_OK);
     case 'V': printf("adem-deposit (adem) %s\n", adem_version()); exit(CLI_EXIT_OK);
@@ -539,85 +797,165 @@ static int parse_options(int argc, char **argv, run_config *cfg, options *o)
       cli_error("%s: missing argument (see --help)", argv[optind - 1]);
       return CLI_EXIT_USAGE;
     default:
-      cli_error("%s: unknown option (see --help)", argv[optind - 1]);
+      /* argv[optind - 1] is the offending word only once getopt has moved
+         past it: always for a long option, not for "-zq". */
+      if (optopt >= 256 || (optopt != 0 && optopt != ':' &&
+                            strchr(short_options, optopt)))
+        cli_error("%s: the option takes no argument (see --help)", argv[optind - 1]);
+      else if (optopt != 0)
+        cli_error("-%c: unknown option (see --help)", optopt);
+      else
+        cli_error("%s: unknown or ambiguous option (see --help)", argv[optind - 1]);
       return CLI_EXIT_USAGE;
     }
   }
-  if (config_file && (status = config_read_file(cfg, config_file)) != 0)
+  if (o->resume) {
+    if (config_file) {
+      cli_error("--resume and --config: a resumed run takes its configuration "
+                "from the checkpoint (key=value may change output, threads, ...)");
+      return CLI_EXIT_USAGE;
+    }
+    if ((status = read_checkpoint(o->resume, ckpt)) != 0)
+      return status;
+    saved = config_default();
+    if ((status = config_read_buffer(&saved, o->resume, ckpt->configuration,
+                                     strlen(ckpt->configuration))) != 0 ||
+        (status = config_resolve(&saved)) != 0)
+      return status;
+    *cfg = saved;
+  } else if (config_file && (status = config_read_file(cfg, config_file)) != 0) {
     return status;
+  }
   for (i = optind; i < argc; i++)
     if ((status = config_set_argument(cfg, argv[i])) != 0)
       return status;
   if (output && (status = config_set(cfg, "output", output, "--output")) != 0)
     return status;
-  return config_resolve(cfg);
+  if ((status = config_resolve(cfg)) != 0)
+    return status;
+  if (o->resume && !same_run(&saved, cfg))
+    return CLI_EXIT_USAGE;
+  return 0;
+}
+
+/* Frees what main() holds and returns status. */
+static int finish(adem_deposit *dep, snapshots *snaps, int status)
+{
+  adem_deposit_free(dep);
+  snapshots_free(snaps);
+  return status;
 }
 
 int main(int argc, char **argv)
 {
   run_config cfg = config_default();
-  options o = { 0, 0, 0 };
+  options o = { 0, 0, 0, NULL };
+  checkpoint ckpt;
   adem_deposit *dep;
   adem_error err;
   analysis a;
   snapshots snaps = { NULL, 0, 0 };
-  double t0, last_print = 0, psteps = 0, wall_time;
+  double t0, last_print = 0, last_checkpoint, psteps = 0, wall_time;
   int status, progress;
   char xdmf[CONFIG_PATH_MAX + 8];
 
   cli_set_program("adem-deposit");
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-  if ((status = parse_options(argc, argv, &cfg, &o)) != 0)
+  memset(&ckpt, 0, sizeof ckpt);
+  if ((status = parse_options(argc, argv, &cfg, &o, &ckpt)) != 0) {
+    checkpoint_free(&ckpt);
     return status;
+  }
   if (o.print_config) {
     config_print(&cfg, stdout);
+    checkpoint_free(&ckpt);
     return CLI_EXIT_OK;
   }
   sidecar_path(cfg.output, xdmf, sizeof xdmf);
+  if (strcmp(xdmf, cfg.output) == 0) {
+    cli_error("output: '%s' is also the name of its XDMF sidecar (the name with "
+              ".xdmf in place of its extension): give another extension", cfg.output);
+    checkpoint_free(&ckpt);
+    return CLI_EXIT_USAGE;
+  }
   if ((status = cli_check_writable("output", cfg.output)) != 0 ||
-      (status = cli_check_writable("output (XDMF sidecar)", xdmf)) != 0)
+      (status = cli_check_writable("output (XDMF sidecar)", xdmf)) != 0 ||
+      (status = cli_check_writable("checkpoint", cfg.checkpoint)) != 0) {
+    checkpoint_free(&ckpt);
     return status;
+  }
 
-  dep = adem_deposit_alloc(&cfg.world, &cfg.deposit, &err);
-  if (dep == NULL) {
-    cli_error("%s", err.message);
-    return CLI_EXIT_FAILURE;
+  if (o.resume) {
+    dep = adem_deposit_load(ckpt.state, ckpt.size, &err);
+    if (dep != NULL && adem_world_set_threads(adem_deposit_world(dep),
+                                              cfg.world.threads, &err)) {
+      adem_deposit_free(dep);
+      dep = NULL;
+    }
+    snaps = ckpt.snaps;
+    ckpt.snaps.items = NULL;
+    ckpt.snaps.count = 0;
+    checkpoint_free(&ckpt);
+    if (dep == NULL) {
+      cli_error("--resume '%s': %s", o.resume, err.message);
+      return finish(NULL, &snaps, CLI_EXIT_FAILURE);
+    }
+  } else {
+    dep = adem_deposit_alloc(&cfg.world, &cfg.deposit, &err);
+    if (dep == NULL) {
+      cli_error("%s", err.message);
+      return finish(NULL, &snaps, CLI_EXIT_FAILURE);
+    }
   }
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
   progress = !o.quiet && isatty(STDERR_FILENO);
-  t0 = wall_clock();
+  t0 = last_checkpoint = wall_clock();
   while (adem_deposit_get_progress(dep).end == ADEM_DEPOSIT_RUNNING) {
     adem_world *w = adem_deposit_world(dep);
     size_t before = adem_world_steps(w), budget = 10000;
     double now;
-    if (cfg.snapshot_every > 0)
+    if (cfg.snapshot_every > 0 && cfg.snapshot_every - before % cfg.snapshot_every < budget)
       budget = cfg.snapshot_every - before % cfg.snapshot_every;
-    if (adem_deposit_advance(dep, budget, &err)) {
+    if (cfg.checkpoint_every > 0 &&
+        cfg.checkpoint_every - before % cfg.checkpoint_every < budget)
+      budget = cfg.checkpoint_every - before % cfg.checkpoint_every;
+    if ((status = adem_deposit_advance(dep, budget, &err)) != ADEM_OK) {
       cli_error("the run failed at step %lu (t = %g s): %s",
                 (unsigned long)adem_world_steps(w), adem_world_time(w), err.message);
-      adem_deposit_free(dep);
-      snapshots_free(&snaps);
-      return CLI_EXIT_FAILURE;
+      /* Keep the state for a post-mortem (not to resume from). */
+      if (status == ADEM_EUNSTABLE) {
+        char failed_path[CONFIG_PATH_MAX + 16];
+        snprintf(failed_path, sizeof failed_path, "%s.failed", cfg.checkpoint);
+        strcpy(cfg.checkpoint, failed_path);
+        if (write_checkpoint(&cfg, dep, &snaps) == 0)
+          cli_error("the state at the failure is in '%s' (for inspection)", failed_path);
+      }
+      return finish(dep, &snaps, CLI_EXIT_FAILURE);
     }
     psteps += (double)(adem_world_steps(w) - before) * (double)adem_world_get_view(w).n;
     if (cfg.snapshot_every > 0 && adem_world_steps(w) % cfg.snapshot_every == 0 &&
         take_snapshot(&snaps, w)) {
       cli_error("out of memory keeping snapshots");
-      adem_deposit_free(dep);
-      snapshots_free(&snaps);
-      return CLI_EXIT_FAILURE;
+      return finish(dep, &snaps, CLI_EXIT_FAILURE);
+    }
+    now = wall_clock();
+    if (interrupted ||
+        (cfg.checkpoint_every > 0 && adem_world_steps(w) % cfg.checkpoint_every == 0) ||
+        (cfg.checkpoint_seconds > 0 && now - last_checkpoint >= cfg.checkpoint_seconds)) {
+      if ((status = write_checkpoint(&cfg, dep, &snaps)) != 0)
+        return finish(dep, &snaps, status);
+      last_checkpoint = now;
     }
     if (interrupted) {
       if (progress)
         fputc('\n', stderr);
-      cli_error("interrupted by signal %d at t = %g s: no output written",
-                (int)interrupted, adem_world_time(w));
-      adem_deposit_free(dep);
-      snapshots_free(&snaps);
-      return CLI_EXIT_FAILURE;
+      cli_error("interrupted by signal %d at step %lu (t = %g s): the state is in "
+                "'%s'; continue with: adem-deposit --resume '%s'", (int)interrupted,
+                (unsigned long)adem_world_steps(w), adem_world_time(w),
+                cfg.checkpoint, cfg.checkpoint);
+      return finish(dep, &snaps, CLI_EXIT_FAILURE);
     }
-    now = wall_clock();
     if (progress && now - last_print > 0.5) {
       print_progress(dep, now - t0);
       last_print = now;
@@ -631,11 +969,12 @@ int main(int argc, char **argv)
     status = write_result(cfg.output, &cfg, dep, &a, &snaps, wall_time);
     if (status == 0)
       status = write_xdmf(cfg.output, adem_world_get_view(adem_deposit_world(dep)).n);
-    if (status == 0)
+    if (status == 0) {
+      /* The result is complete: the checkpoint has served its purpose. */
+      remove(cfg.checkpoint);
       print_summary(stdout, &cfg, dep, &a, wall_time, psteps, cfg.output, o.json);
+    }
     analysis_free(&a);
   }
-  snapshots_free(&snaps);
-  adem_deposit_free(dep);
-  return status;
+  return finish(dep, &snaps, status);
 }

@@ -20,8 +20,9 @@
  * argument (exit 2), then check that every output file can be created
  * (exit 1, nothing written), then build the table, then write.  Files are
  * written atomically (cli.h): a failed run leaves no file under the final
- * name.  The HDF5 file is built in memory and written the same way as the
- * CSV files, so that all disk I/O goes through one checked path.  With
+ * name.  The HDF5 file is built in memory (tools/h5out.h) and written the
+ * same way as the CSV files, so that all disk I/O goes through one checked
+ * path.  With
  * --curve on standard output, the curve is the only thing printed there,
  * so that it can be piped into a plotting program.
  *
@@ -40,6 +41,7 @@
 
 #include "adem/adem.h"
 #include "cli.h"
+#include "h5out.h"
 
 /* Defaults of the --curve options that are decided here (the others come
    from adem_material_default() and adem_model_default()). */
@@ -587,183 +589,49 @@ static const char text_errors[] =
   "max |x_table - x_exact| / max(1, x_exact), measured at the midpoint (in t) "
   "of every knot interval against S4";
 
-/* The innermost HDF5 error message, for reports. */
-static herr_t first_error(unsigned k, const H5E_error2_t *e, void *data)
-{
-  char *buf = data;
-  if (k == 0 && e->desc != NULL)
-    snprintf(buf, 160, "%s", e->desc);
-  return 0;
-}
-
-/* An attribute of any type: a scalar if count == 1, else a 1-D array. */
-static int h5_attr(hid_t loc, const char *name, hid_t file_type,
-                   hid_t mem_type, const void *value, hsize_t count)
-{
-  hid_t space, attr;
-  int failed;
-  space = (count == 1) ? H5Screate(H5S_SCALAR)
-                       : H5Screate_simple(1, &count, NULL);
-  if (space < 0)
-    return -1;
-  attr = H5Acreate2(loc, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT);
-  failed = attr < 0 || H5Awrite(attr, mem_type, value) < 0;
-  if (attr >= 0)
-    failed |= H5Aclose(attr) < 0;
-  failed |= H5Sclose(space) < 0;
-  return failed ? -1 : 0;
-}
-
-/* A fixed-length, NUL-terminated string attribute (h5py reads it as bytes). */
-static int h5_attr_text(hid_t loc, const char *name, const char *text)
-{
-  hid_t type = H5Tcopy(H5T_C_S1);
-  int failed;
-  if (type < 0)
-    return -1;
-  failed = H5Tset_size(type, strlen(text) + 1) < 0
-           || H5Tset_strpad(type, H5T_STR_NULLTERM) < 0
-           || h5_attr(loc, name, type, type, text, 1) < 0;
-  failed |= H5Tclose(type) < 0;
-  return failed ? -1 : 0;
-}
-
-static int h5_attr_double(hid_t loc, const char *name, double value)
-{
-  return h5_attr(loc, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value, 1);
-}
-
-/* A 1-D dataset of n doubles with its description. */
-static int h5_dataset(hid_t file, const char *name, const double *data,
-                      hsize_t n, const char *description)
-{
-  hid_t space, set;
-  int failed;
-  space = H5Screate_simple(1, &n, NULL);
-  if (space < 0)
-    return -1;
-  set = H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT,
-                   H5P_DEFAULT, H5P_DEFAULT);
-  failed = set < 0
-           || H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                       data) < 0
-           || h5_attr_text(set, "description", description) < 0
-           || h5_attr_text(set, "units", "1 (dimensionless)") < 0;
-  if (set >= 0)
-    failed |= H5Dclose(set) < 0;
-  failed |= H5Sclose(space) < 0;
-  return failed ? -1 : 0;
-}
+/* The units attribute of every dataset: the table is dimensionless. */
+static const char text_units[] = "1 (dimensionless)";
 
 /*
- * Builds the HDF5 file in memory (the "core" driver, no backing store) and
- * hands back its image, which the caller writes through cli_atomic like
- * any other output.  So HDF5 itself never touches the disk: every I/O
- * error is met in one place, and a failed write cannot leave HDF5 holding
- * a half-closed file (HDF5 1.10 crashes at exit after an H5Fclose() that
- * failed on a full disk).  Returns the image (malloc'ed, *size bytes), or
- * NULL with *step naming what failed.
+ * Writes the table as HDF5.  The file is built in memory and written
+ * atomically by h5out (tools/h5out.h), like every adem HDF5 file: HDF5
+ * itself never touches the disk, so every I/O error is met in one place
+ * and a failed run leaves no file under the final name.
  */
-static void *h5_table_image(const adem_jkr_table *table, size_t *size,
-                            const char **step)
+static int write_hdf5(const char *path, const adem_jkr_table *table)
 {
   adem_jkr_table_info info = adem_jkr_table_get_info(table);
   const double *d, *F_hat, *x;
-  long long n = (long long)info.n;
-  hid_t fapl, file;
-  ssize_t len = -1;
-  void *image = NULL;
-  int failed = 0;
+  hid_t file = h5out_create();
+  int failed = file < 0;
 
   adem_jkr_table_knots(table, &d, &F_hat, &x);
-  *step = "creating the file in memory";
-  fapl = H5Pcreate(H5P_FILE_ACCESS);
-  if (fapl < 0 || H5Pset_fapl_core(fapl, 1 << 20, 0) < 0
-      || (file = H5Fcreate("adem-table", H5F_ACC_TRUNC, H5P_DEFAULT, fapl))
-         < 0) {
-    if (fapl >= 0)
-      H5Pclose(fapl);
-    return NULL;
-  }
-  H5Pclose(fapl);
-
-#define H5_STEP(what, call)                     \
-  if (!failed) {                                \
-    *step = (what);                             \
-    failed = (call) < 0;                        \
-  }
-  H5_STEP("dataset delta_over_delta_c",
-          h5_dataset(file, "delta_over_delta_c", d, info.n, "delta/delta_C: "
-                     "normal overlap in units of the critical overlap, "
-                     "increasing from -1 (separation)"));
-  H5_STEP("dataset F_over_F_c",
-          h5_dataset(file, "F_over_F_c", F_hat, info.n, "F_ne/F_C: "
-                     "elastic-adhesive normal force (> 0 repulsive) in units "
-                     "of the pull-off force"));
-  H5_STEP("dataset a_over_a0",
-          h5_dataset(file, "a_over_a0", x, info.n, "a/a0: contact radius in "
-                     "units of the zero-load contact radius"));
-  H5_STEP("attribute title", h5_attr_text(file, "title", text_title));
-  H5_STEP("attribute formula", h5_attr_text(file, "formula", text_formula));
-  H5_STEP("attribute scales", h5_attr_text(file, "scales", text_scales));
-  H5_STEP("attribute interpolation",
-          h5_attr_text(file, "interpolation", text_interpolation));
-  H5_STEP("attribute n_points",
-          h5_attr(file, "n_points", H5T_STD_I64LE, H5T_NATIVE_LLONG, &n, 1));
-  H5_STEP("attribute d_min", h5_attr_double(file, "d_min", info.d_min));
-  H5_STEP("attribute d_max", h5_attr_double(file, "d_max", info.d_max));
-  H5_STEP("attribute max_error_F",
-          h5_attr_double(file, "max_error_F", info.max_error_F));
-  H5_STEP("attribute max_error_x",
-          h5_attr_double(file, "max_error_x", info.max_error_x));
-  H5_STEP("attribute error_definition",
-          h5_attr_text(file, "error_definition", text_errors));
-  H5_STEP("attribute adem_version",
-          h5_attr_text(file, "adem_version", adem_version()));
-  H5_STEP("attribute creator", h5_attr_text(file, "creator", "adem-table"));
-  H5_STEP("flushing", H5Fflush(file, H5F_SCOPE_GLOBAL));
-  H5_STEP("sizing the file image", len = H5Fget_file_image(file, NULL, 0));
-  if (!failed) {
-    *step = "allocating the file image";
-    failed = (image = malloc((size_t)len)) == NULL;
-  }
-  H5_STEP("copying the file image",
-          H5Fget_file_image(file, image, (size_t)len));
-#undef H5_STEP
-
-  if (H5Fclose(file) < 0 && !failed) {
-    *step = "closing the file";
-    failed = 1;
-  }
-  if (failed) {
-    free(image);
-    return NULL;
-  }
-  *size = (size_t)len;
-  return image;
-}
-
-static int write_hdf5(const char *path, const adem_jkr_table *table)
-{
-  cli_atomic out;
-  const char *step;
-  size_t size = 0;
-  void *image;
-  int status = cli_atomic_open(&out, option_name('o'), path);
-  if (status)
-    return status;
-  image = h5_table_image(table, &size, &step);
-  if (image == NULL) {
-    char detail[160] = "no detail from HDF5";
-    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, first_error, detail);
-    cli_error("%s: cannot write '%s': HDF5 failed at %s: %s",
-              option_name('o'), path, step, detail);
-    cli_atomic_abort(&out);
-    return CLI_EXIT_FAILURE;
-  }
-  fwrite(image, 1, size, out.fp);
-  free(image);
-  return cli_atomic_commit(&out);  /* reports any write error */
+  if (!failed)
+    failed = h5out_doubles(file, "delta_over_delta_c", d, info.n, 1,
+                           text_units, "delta/delta_C: normal overlap in "
+                           "units of the critical overlap, increasing from "
+                           "-1 (separation)")
+             || h5out_doubles(file, "F_over_F_c", F_hat, info.n, 1,
+                              text_units, "F_ne/F_C: elastic-adhesive normal "
+                              "force (> 0 repulsive) in units of the "
+                              "pull-off force")
+             || h5out_doubles(file, "a_over_a0", x, info.n, 1, text_units,
+                              "a/a0: contact radius in units of the "
+                              "zero-load contact radius")
+             || h5out_attr_text(file, "title", text_title)
+             || h5out_attr_text(file, "formula", text_formula)
+             || h5out_attr_text(file, "scales", text_scales)
+             || h5out_attr_text(file, "interpolation", text_interpolation)
+             || h5out_attr_i64(file, "n_points", (long long)info.n)
+             || h5out_attr_double(file, "d_min", info.d_min)
+             || h5out_attr_double(file, "d_max", info.d_max)
+             || h5out_attr_double(file, "max_error_F", info.max_error_F)
+             || h5out_attr_double(file, "max_error_x", info.max_error_x)
+             || h5out_attr_text(file, "error_definition", text_errors)
+             || h5out_attr_text(file, "adem_version", adem_version())
+             || h5out_attr_text(file, "creator", "adem-table");
+  /* Reports any failure, HDF5's or the disk's. */
+  return h5out_commit(file, failed, option_name('o'), path);
 }
 
 static int write_csv(const char *path, const adem_jkr_table *table)

@@ -10,6 +10,8 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include <errno.h>
+#include <float.h>
+#include <math.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -62,6 +64,11 @@ static const key_def keys[] = {
   /* the output */
   { "output", T_STRING, F(output), "", "HDF5 result file (an XDMF sidecar is written beside it)" },
   { "snapshot_every", T_SIZE, F(snapshot_every), "steps", "write a snapshot of positions every this many steps; 0: none" },
+  /* checkpoints (may change on --resume) */
+  { "checkpoint", T_STRING, F(checkpoint), "", "checkpoint file (HDF5); default: the output's name with .ckpt.h5" },
+  { "checkpoint_every", T_SIZE, F(checkpoint_every), "steps", "write a checkpoint every this many steps; 0: by wall time only" },
+  { "checkpoint_seconds", T_DOUBLE, F(checkpoint_seconds), "s", "write a checkpoint every this many wall-clock seconds (600); 0: by steps only" },
+  { "unchecked_dt", T_INT, F(world.unchecked_dt), "", "1: accept a dt that cannot resolve a contact (only to test the instability guard)" },
 };
 
 #define N_KEYS (sizeof keys / sizeof keys[0])
@@ -76,6 +83,9 @@ run_config config_default(void)
   c.e_n = 0;
   strcpy(c.output, "adem-deposit.h5");
   c.snapshot_every = 0;
+  c.checkpoint[0] = '\0';
+  c.checkpoint_every = 0;
+  c.checkpoint_seconds = 600;   /* [decided here]: lose at most 10 minutes */
   return c;
 }
 
@@ -123,8 +133,11 @@ int config_set(run_config *cfg, const char *key, const char *value,
     size_t v;
     if (cli_parse_size(opt, value, &v))
       return CLI_EXIT_USAGE;
-    if (v > 4096)
-      return cli_range_error(opt, value, "threads must be in [0, 4096]");
+    if (v > 4096) {
+      char allowed[80];   /* threads and unchecked_dt share the type */
+      snprintf(allowed, sizeof allowed, "%s must be in [0, 4096]", def->key);
+      return cli_range_error(opt, value, allowed);
+    }
     *(int *)field = (int)v;
     break;
   }
@@ -136,6 +149,12 @@ int config_set(run_config *cfg, const char *key, const char *value,
     if (strpbrk(value, "#\n") != NULL)
       return cli_range_error(opt, value, "a file name must not contain '#' or a "
                              "newline (the configuration format could not hold it)");
+    /* The parser trims blanks around a value, so such a name would not read
+       back from --print-config as itself (-o passes it untrimmed). */
+    if (strchr(" \t\r", value[0]) != NULL ||
+        strchr(" \t\r", value[strlen(value) - 1]) != NULL)
+      return cli_range_error(opt, value, "a file name must not begin or end with "
+                             "a blank (the configuration format could not hold it)");
     strcpy((char *)field, value);
     break;
   case T_BREAK_RULE:
@@ -167,26 +186,42 @@ static char *trim(char *s)
   return s;
 }
 
-int config_read_file(run_config *cfg, const char *path)
+/*
+ * The parser proper works on text in memory, so that it can be tested and
+ * fuzzed without files; config_read_file() only reads the file whole.
+ * Lines end at '\n' (a last line without one counts); each is copied out
+ * so that the comment and the blanks can be cut off in place.
+ */
+int config_read_buffer(run_config *cfg, const char *name, const char *data,
+                       size_t size)
 {
-  FILE *fp = fopen(path, "r");
   char *line = NULL, where[CONFIG_PATH_MAX + 32];
-  size_t cap = 0;
-  ssize_t len;
+  size_t cap = 0, start = 0;
   unsigned char seen[N_KEYS];
   unsigned long number = 0;
   int status = 0;
-  if (fp == NULL) {
-    cli_error("cannot read configuration '%s': %s", path, strerror(errno));
-    return CLI_EXIT_FAILURE;
-  }
   memset(seen, 0, sizeof seen);
-  while (status == 0 && (len = getline(&line, &cap, fp)) >= 0) {
+  while (status == 0 && start < size) {
+    const char *nl = memchr(data + start, '\n', size - start);
+    size_t len = nl ? (size_t)(nl - (data + start)) : size - start;
     char *text, *eq, *key, *value, *hash;
     const key_def *def;
     number++;
-    snprintf(where, sizeof where, "%s:%lu", path, number);
-    if ((size_t)len != strlen(line)) {
+    snprintf(where, sizeof where, "%s:%lu", name, number);
+    if (len + 1 > cap) {
+      char *bigger = realloc(line, len + 1);
+      if (bigger == NULL) {
+        cli_error("%s: out of memory reading the line", where);
+        status = CLI_EXIT_FAILURE;
+        break;
+      }
+      line = bigger;
+      cap = len + 1;
+    }
+    memcpy(line, data + start, len);
+    line[len] = '\0';
+    start += len + (nl != NULL);
+    if (memchr(line, '\0', len) != NULL) {
       cli_error("%s: the line contains a NUL byte: not a text file?", where);
       status = CLI_EXIT_USAGE;
       break;
@@ -217,11 +252,42 @@ int config_read_file(run_config *cfg, const char *path)
     }
     status = config_set(cfg, key, value, where);
   }
-  if (status == 0 && ferror(fp)) {
+  free(line);
+  return status;
+}
+
+/* A configuration file is a few kilobytes; anything this large is not one
+   (and reading it whole, say -c /dev/zero, would only exhaust memory). */
+#define CONFIG_FILE_MAX (1024 * 1024)
+
+int config_read_file(run_config *cfg, const char *path)
+{
+  FILE *fp = fopen(path, "r");
+  char *data = NULL;
+  size_t size = 0;
+  int status;
+  if (fp == NULL) {
+    cli_error("cannot read configuration '%s': %s", path, strerror(errno));
+    return CLI_EXIT_FAILURE;
+  }
+  data = malloc(CONFIG_FILE_MAX + 1);
+  if (data == NULL) {
+    fclose(fp);
+    cli_error("cannot read configuration '%s': out of memory", path);
+    return CLI_EXIT_FAILURE;
+  }
+  size = fread(data, 1, CONFIG_FILE_MAX + 1, fp);
+  if (ferror(fp)) {
     cli_error("cannot read configuration '%s': %s", path, strerror(errno));
     status = CLI_EXIT_FAILURE;
+  } else if (size > CONFIG_FILE_MAX) {
+    cli_error("cannot read configuration '%s': it is larger than %d bytes, "
+              "so not a configuration file", path, CONFIG_FILE_MAX);
+    status = CLI_EXIT_USAGE;
+  } else {
+    status = config_read_buffer(cfg, path, data, size);
   }
-  free(line);
+  free(data);
   fclose(fp);
   return status;
 }
@@ -247,7 +313,9 @@ int config_set_argument(run_config *cfg, const char *argument)
 int config_resolve(run_config *cfg)
 {
   adem_error err;
-  double r_p = cfg->deposit.r_p;
+  double r_p = cfg->deposit.r_p, T = 0, dt_default = 0;
+  adem_pair pair;
+  size_t k;
   if (cfg->alpha_n_set && cfg->e_n_set) {
     cli_error("alpha_n and e_n both given: give one (e_n is mapped to alpha_n)");
     return CLI_EXIT_USAGE;
@@ -273,20 +341,93 @@ int config_resolve(run_config *cfg)
   cfg->world.r_min = cfg->world.r_max = r_p;
   cfg->world.U0 = cfg->deposit.U0;       /* the speed dt must resolve */
   cfg->world.wall_material = cfg->world.material;
+  if (!(cfg->checkpoint_seconds >= 0 && cfg->checkpoint_seconds < 1e12)) {
+    cli_error("checkpoint_seconds = %g is out of range: it must be >= 0 (0: by "
+              "steps only) and finite", cfg->checkpoint_seconds);
+    return CLI_EXIT_USAGE;
+  }
+  if (cfg->checkpoint[0] == '\0') {
+    /* <output without .h5>.ckpt.h5, beside the output */
+    size_t len = strlen(cfg->output);
+    if (len > 3 && strcmp(cfg->output + len - 3, ".h5") == 0)
+      len -= 3;
+    if (len + 9 >= CONFIG_PATH_MAX) {
+      cli_error("output: the path is too long to name a checkpoint beside it");
+      return CLI_EXIT_USAGE;
+    }
+    memcpy(cfg->checkpoint, cfg->output, len);
+    strcpy(cfg->checkpoint + len, ".ckpt.h5");
+  }
   if (cfg->world.skin == 0)
     cfg->world.skin = 0.1 * r_p;         /* the world's default, made explicit */
+  /* The contact time sets the time step.  For values at the edge of double
+     precision (r_p = 1e-300, rho = 1e-300, E = 1e300, ...) it underflows
+     to 0 or becomes NaN, and no dt resolves it; say so here, naming the
+     values it is made of, rather than let a run start with dt = 0.  The
+     pairs it is computed from are formed first, because the library's
+     contact-time rule does not check that they can be (their effective
+     mass overflows for rho = 1e302, for instance).  Values that are out of
+     range in themselves are left to the library's messages below. */
+  if (adem_material_validate(&cfg->world.material, "material", NULL) == ADEM_OK &&
+      adem_model_validate(&cfg->world.model, "model", NULL) == ADEM_OK &&
+      (adem_jkr_pair(r_p, &cfg->world.material, r_p, &cfg->world.material,
+                     cfg->world.model.w, &pair, &err) ||
+       adem_jkr_pair_wall(r_p, &cfg->world.material, &cfg->world.wall_material,
+                          cfg->world.model.w, &pair, &err))) {
+    cli_error("two spheres of r_p = %g m, rho = %g kg/m^3, E = %g Pa, nu = %g "
+              "are out of the range double precision can handle (%s): change "
+              "these values", r_p, cfg->world.material.rho, cfg->world.material.E,
+              cfg->world.material.nu, err.message);
+    return CLI_EXIT_USAGE;
+  }
+  if (adem_integrate_contact_time(&cfg->world, &T, &dt_default, &err)) {
+    cli_error("%s", err.message);
+    return CLI_EXIT_USAGE;
+  }
+  if (!(dt_default >= DBL_MIN && T < INFINITY)) {
+    cli_error("the contact time T = %g s of two spheres of r_p = %g m (rho = %g "
+              "kg/m^3, E = %g Pa, nu = %g, w = %g J/m^2, U0 = %g m/s) is not a "
+              "usable time scale in double precision (dt = T/%d = %g s): change "
+              "these values", T, r_p, cfg->world.material.rho,
+              cfg->world.material.E, cfg->world.material.nu, cfg->world.model.w,
+              cfg->deposit.U0, ADEM_INTEGRATE_STEPS_PER_CONTACT, dt_default);
+    return CLI_EXIT_USAGE;
+  }
   if (adem_deposit_def_validate(&cfg->deposit, &cfg->world, &err)) {
     cli_error("%s", err.message);
     return CLI_EXIT_USAGE;
   }
-  if (cfg->world.dt == 0 &&
-      adem_integrate_contact_time(&cfg->world, NULL, &cfg->world.dt, &err)) {
-    cli_error("%s", err.message);
-    return CLI_EXIT_USAGE;
-  }
+  if (cfg->world.dt == 0)
+    cfg->world.dt = dt_default;
   if (adem_deposit_def_resolve(&cfg->deposit, &cfg->world, &err)) {
     cli_error("%s", err.message);
     return CLI_EXIT_USAGE;
+  }
+  /* A derived value (release_interval = (H/U0)/50, time_limit, ...) can
+     still overflow or fall into the subnormals when the values it comes
+     from are extreme; such a value could not be read back from
+     --print-config (cli_parse_double refuses both), so refuse it here.
+     A key whose 0 means "derive it" must not have resolved to 0 either. */
+  for (k = 0; k < N_KEYS; k++) {
+    static const char *const derived[] = { "L", "H", "dt", "release_interval",
+                                           "top_gap", "rest_window", "time_limit",
+                                           "skin" };
+    size_t d;
+    int zero_means_default = 0;
+    double v;
+    if (keys[k].type != T_DOUBLE)
+      continue;
+    for (d = 0; d < sizeof derived / sizeof derived[0]; d++)
+      zero_means_default |= strcmp(keys[k].key, derived[d]) == 0;
+    v = *(const double *)((const char *)cfg + keys[k].offset);
+    if (!isfinite(v) || (v != 0 && fabs(v) < DBL_MIN) ||
+        (v == 0 && zero_means_default)) {
+      cli_error("%s resolved to %g %s from the other values, which is not usable "
+                "(not finite, zero, or too small for double precision): give %s "
+                "explicitly or change the values it is derived from",
+                keys[k].key, v, keys[k].unit, keys[k].key);
+      return CLI_EXIT_USAGE;
+    }
   }
   return 0;
 }

@@ -37,6 +37,9 @@ typedef struct run_config {
   int alpha_n_set, e_n_set;    /* which of the two was given */
   char output[CONFIG_PATH_MAX];/* HDF5 result file */
   size_t snapshot_every;       /* steps between snapshots in the output; 0: none */
+  char checkpoint[CONFIG_PATH_MAX]; /* checkpoint file; "" means <output>.ckpt.h5 */
+  size_t checkpoint_every;     /* steps between checkpoints; 0: by wall time only */
+  double checkpoint_seconds;   /* wall seconds between checkpoints; 0: by steps only */
 } run_config;
 
 /* The defaults (physics.md 8, 11). */
@@ -54,6 +57,12 @@ int config_set(run_config *cfg, const char *key, const char *value,
 /* Reads a configuration file into *cfg (keys it sets override *cfg).
    Returns 0, CLI_EXIT_USAGE (bad content) or CLI_EXIT_FAILURE (unreadable). */
 int config_read_file(run_config *cfg, const char *path);
+
+/* The same for the text data[0 .. size) (need not be NUL-terminated);
+   `name` stands for the file in messages ("name:line").  Returns 0 or
+   CLI_EXIT_USAGE (CLI_EXIT_FAILURE if out of memory). */
+int config_read_buffer(run_config *cfg, const char *name, const char *data,
+                       size_t size);
 
 /* Parses one "key=value" argument (command line). */
 int config_set_argument(run_config *cfg, const char *argument);

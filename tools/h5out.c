@@ -65,6 +65,11 @@ int h5out_attr_u64(hid_t loc, const char *name, unsigned long long value)
   return attr(loc, name, H5T_STD_U64LE, H5T_NATIVE_ULLONG, &value);
 }
 
+int h5out_attr_i64(hid_t loc, const char *name, long long value)
+{
+  return attr(loc, name, H5T_STD_I64LE, H5T_NATIVE_LLONG, &value);
+}
+
 static int dataset(hid_t loc, const char *name, hid_t file_type, hid_t mem_type,
                    const void *data, size_t rows, size_t cols, const char *units,
                    const char *description)
@@ -97,6 +102,13 @@ int h5out_doubles(hid_t loc, const char *name, const double *data, size_t rows,
                  units, description);
 }
 
+int h5out_bytes(hid_t loc, const char *name, const void *data, size_t size,
+                const char *description)
+{
+  return dataset(loc, name, H5T_STD_U8LE, H5T_NATIVE_UCHAR, data, size, 1, NULL,
+                 description);
+}
+
 int h5out_u64s(hid_t loc, const char *name, const unsigned long long *data,
                size_t rows, size_t cols, const char *description)
 {
@@ -104,13 +116,30 @@ int h5out_u64s(hid_t loc, const char *name, const unsigned long long *data,
                  NULL, description);
 }
 
-/* The innermost HDF5 error message, for reports. */
+/* Where h5out_error_detail() collects the message. */
+typedef struct {
+  char *buf;
+  size_t size;
+} error_detail;
+
+/* Walking upward, entry 0 is the innermost error: where it started. */
 static herr_t first_error(unsigned k, const H5E_error2_t *e, void *data)
 {
-  char *buf = data;
+  error_detail *d = data;
   if (k == 0 && e->desc != NULL)
-    snprintf(buf, 160, "%s", e->desc);
+    snprintf(d->buf, d->size, "%s", e->desc);
   return 0;
+}
+
+void h5out_error_detail(char *buf, size_t size)
+{
+  error_detail d;
+  if (buf == NULL || size == 0)
+    return;
+  d.buf = buf;
+  d.size = size;
+  snprintf(buf, size, "no detail from HDF5");
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, first_error, &d);
 }
 
 int h5out_commit(hid_t file, int failed, const char *opt, const char *path)
@@ -119,16 +148,21 @@ int h5out_commit(hid_t file, int failed, const char *opt, const char *path)
   void *image = NULL;
   cli_atomic out;
   int status;
+  char detail[160];
   if (!failed)
     failed = H5Fflush(file, H5F_SCOPE_GLOBAL) < 0 ||
              (len = H5Fget_file_image(file, NULL, 0)) < 0 ||
              (image = malloc((size_t)len)) == NULL ||
              H5Fget_file_image(file, image, (size_t)len) < 0;
-  if (H5Fclose(file) < 0)
+  /* Every HDF5 API call clears the error stack, H5Fclose() too: take the
+     detail of a failure before closing. */
+  if (failed)
+    h5out_error_detail(detail, sizeof detail);
+  if (H5Fclose(file) < 0 && !failed) {
+    h5out_error_detail(detail, sizeof detail);
     failed = 1;
+  }
   if (failed) {
-    char detail[160] = "no detail from HDF5";
-    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, first_error, detail);
     cli_error("%s%scannot write '%s': HDF5 failed: %s", opt ? opt : "",
               opt ? ": " : "", path, detail);
     free(image);

@@ -30,6 +30,7 @@ hid_t h5out_group(hid_t loc, const char *name);
 int h5out_attr_text(hid_t loc, const char *name, const char *text);
 int h5out_attr_double(hid_t loc, const char *name, double value);
 int h5out_attr_u64(hid_t loc, const char *name, unsigned long long value);
+int h5out_attr_i64(hid_t loc, const char *name, long long value);
 
 /* Datasets of rows x cols values (cols = 1: a 1-D dataset of rows),
    with a "units" attribute (may be NULL) and a "description" (may be NULL). */
@@ -38,6 +39,10 @@ int h5out_doubles(hid_t loc, const char *name, const double *data, size_t rows,
 int h5out_u64s(hid_t loc, const char *name, const unsigned long long *data,
                size_t rows, size_t cols, const char *description);
 
+/* A 1-D dataset of size raw bytes (unsigned 8-bit). */
+int h5out_bytes(hid_t loc, const char *name, const void *data, size_t size,
+                const char *description);
+
 /*
  * Finishes the file and writes it to path atomically; closes the file in
  * every case.  `failed` says whether filling it already failed (then
@@ -45,5 +50,13 @@ int h5out_u64s(hid_t loc, const char *name, const unsigned long long *data,
  * and returns CLI_EXIT_FAILURE on failure, 0 on success.
  */
 int h5out_commit(hid_t file, int failed, const char *opt, const char *path);
+
+/*
+ * The innermost message on HDF5's current error stack (the error where it
+ * started, e.g. "truncated file: eof = 1024, ..."), copied into buf[0 ..
+ * size); "no detail from HDF5" if the stack is empty.  For the messages of
+ * any tool that reads or writes HDF5 (h5out_commit(), h5in.c).
+ */
+void h5out_error_detail(char *buf, size_t size);
 
 #endif /* ADEM_TOOLS_H5OUT_H */

@@ -3,17 +3,50 @@
 # not installed.  Each tool is exposed as <name>_exe for tests/.
 cli_sources = files('cli.c')
 
-adem_table_exe = executable('adem-table', 'adem-table.c', cli_sources,
+adem_table_exe = executable('adem-table', 'adem-table.c', 'h5out.c', cli_sources,
   dependencies : [adem_dep, hdf5_dep],
   install : true)
 
 # adem-deposit: the deposition (physics.md 8), its configuration (config.c)
 # and its HDF5 output (h5out.c: files built in memory, written atomically).
 adem_deposit_exe = executable('adem-deposit',
-  'adem-deposit.c', 'config.c', 'h5out.c', cli_sources,
+  'adem-deposit.c', 'config.c', 'h5in.c', 'h5out.c', cli_sources,
   dependencies : [adem_dep, hdf5_dep, m_dep],
   install : true)
 
 adem_collide_exe = executable('adem-collide', 'adem-collide.c', cli_sources,
   dependencies : [adem_dep, m_dep],
+  install : true)
+
+# Fuzz targets for adem-deposit's configuration parser and command line
+# (fuzz/README.md; built by fuzz/run.sh).  libFuzzer comes with clang, so
+# -Dfuzz=true needs CC=clang.  The library's sources are compiled into each
+# target, so that coverage guidance and the sanitizers reach the
+# validation code config_resolve() calls; OpenMP is left out.
+if get_option('fuzz')
+  if cc.get_id() != 'clang'
+    error('-Dfuzz=true needs clang (libFuzzer): configure with CC=clang')
+  endif
+  fuzz_flags = ['-fsanitize=fuzzer,address,undefined',
+                '-fno-sanitize-recover=all', '-fno-omit-frame-pointer']
+  fuzz_common = [files('config.c', '../fuzz/fuzz_check.c'), cli_sources,
+                 adem_sources, version_h]
+  fuzz_config_exe = executable('fuzz_config',
+    '../fuzz/fuzz_config.c', fuzz_common,
+    include_directories : adem_inc,
+    c_args : fuzz_flags, link_args : fuzz_flags,
+    dependencies : [gsl_dep, m_dep])
+  fuzz_args_exe = executable('fuzz_args',
+    '../fuzz/fuzz_args.c', 'h5in.c', 'h5out.c', fuzz_common,
+    include_directories : [adem_inc, include_directories('.')],
+    c_args : fuzz_flags, link_args : fuzz_flags,
+    dependencies : [gsl_dep, hdf5_dep, m_dep])
+endif
+
+# adem-analyze: the packing measures of physics.md 9 for an existing
+# adem-deposit result; h5in.c reads HDF5 files that may be hostile, with a
+# message for every way they can be wrong (h5in.h).
+adem_analyze_exe = executable('adem-analyze',
+  'adem-analyze.c', 'h5in.c', 'h5out.c', cli_sources,
+  dependencies : [adem_dep, hdf5_dep, gsl_dep, m_dep],
   install : true)

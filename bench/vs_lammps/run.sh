@@ -5,7 +5,7 @@
 # particle-steps per second, the ratio and the peak RSS, and the exact
 # commands.  README.md beside this file says what is compared and why.
 #
-#   bench/vs_lammps/run.sh                    # full case (~7 min LAMMPS + adem)
+#   bench/vs_lammps/run.sh                    # full case (~11 min LAMMPS, then adem)
 #   NRELEASE=100 bench/vs_lammps/run.sh       # quick check
 #
 # Environment:
@@ -76,7 +76,7 @@ elapsed_s() {  # h:mm:ss or m:ss.ss -> seconds
 need_pkg /usr/bin/time time
 
 # ------------------------------------------------------------------ LAMMPS
-lmp_wall=""; lmp_loop=""; lmp_rss=""; lmp_cmd=""
+lmp_wall=""; lmp_loop=""; lmp_rss=""; lmp_cpu=""; lmp_cmd=""
 if [ "${SKIP_LAMMPS:-0}" != 1 ]; then
   need_pkg lmp lammps
   if [ -n "${LAMMPS_DIR:-}" ]; then
@@ -95,6 +95,7 @@ if [ "${SKIP_LAMMPS:-0}" != 1 ]; then
   lmp_loop=$(sed -n 's/^Loop time of \([0-9.eE+-]*\) on .*/\1/p' "$lmp_dir/screen.txt" | tail -n 1)
   lmp_wall=$(elapsed_s "$(time_field "$lmp_dir/time.txt" 'Elapsed (wall clock) time (h:mm:ss or m:ss)')")
   lmp_rss=$(time_field "$lmp_dir/time.txt" 'Maximum resident set size (kbytes)')
+  lmp_cpu=$(time_field "$lmp_dir/time.txt" 'Percent of CPU this job got')
   end_line=$(grep '^TABLE_S2_END' "$lmp_dir/screen.txt" | tail -n 1 || true)
   mobile=$(sed -n 's/.*mobile=\([0-9]*\).*/\1/p' <<<"$end_line")
   if grep -qi 'nan' <<<"$end_line"; then
@@ -106,8 +107,8 @@ if [ "${SKIP_LAMMPS:-0}" != 1 ]; then
 fi
 
 # ------------------------------------------------------------------ adem
-# adem-deposit is being written; these are the options it is expected to
-# take, as key=value.  Edit this block when its interface settles.
+# adem-deposit takes key=value arguments (adem-deposit --help-config).
+# Edit this block if its interface changes.
 adem_bin=$adem_build/tools/adem-deposit
 adem_args=(
   N="$NRELEASE" r_p="$r_p" rho="$rho" E="$E" nu="$nu" w="$w" U0="$U0"
@@ -115,32 +116,46 @@ adem_args=(
   dt="$dt" release_interval="$interval" seed="$SEED" threads=1
   # LAMMPS's jkr breaks a contact at the load-controlled pull-off point
   break_rule=load
-  # a fixed simulated time, as in LAMMPS: no stop when the bed is at rest
-  t_max="$t_end" stop=time
+  # a fixed simulated time, as in LAMMPS: the at-rest rules cannot fire
+  # (a quiet window as long as the run, an energy fraction of zero)
+  time_limit="$t_end" rest_window="$t_end" rest_energy_fraction=0
 )
+# The substrate options adem needs for a like-for-like run (README.md,
+# "Substrate").  Until adem-deposit lists the key 'substrate' in
+# --help-config, adem runs on its own adhesive JKR wall and the report
+# says that the substrates differ.
 case "$SUBSTRATE" in
   # 10 x 10 square monolayer of fixed spheres of radius r_p, centres at
   # z = r_p, adhesive with the particles' model, m* = m_i against them,
-  # no wall (or a wall at z = 0 that no sphere reaches).
-  lattice)   adem_args+=(substrate=lattice wall=0) ;;
+  # fixed-fixed pairs skipped, no wall.
+  lattice)   adem_substrate=(substrate=lattice) ;;
   # a plane wall at z = 0 with w = 0 (Hertz): no adhesion, no rolling
   # resistance, F_crit = mu_f |F_ne|; particles still adhere to each other.
-  hertzwall) adem_args+=(substrate=wall wall_w=0) ;;
+  hertzwall) adem_substrate=(substrate=wall wall_w=0) ;;
 esac
 
-adem_wall=""; adem_rss=""; adem_cmd=""
+adem_wall=""; adem_loop=""; adem_rss=""; adem_cpu=""; adem_cmd=""; adem_note=""
 if [ "${SKIP_ADEM:-0}" != 1 ]; then
   if [ ! -x "$adem_bin" ]; then
     echo "run.sh: $adem_bin does not exist (build adem-deposit first); skipping adem" >&2
   else
+    if "$adem_bin" --help-config 2>/dev/null | grep -q '^ *substrate '; then
+      adem_args+=("${adem_substrate[@]}")
+    else
+      adem_note="adem has no 'substrate' option yet: it ran on its adhesive JKR wall, LAMMPS on SUBSTRATE=$SUBSTRATE"
+      echo "run.sh: WARNING: $adem_note" >&2
+    fi
     adem_dir=$OUT/adem
     mkdir -p "$adem_dir"
-    adem_cmd="cd $adem_dir && OMP_NUM_THREADS=1 /usr/bin/time -v -o time.txt $adem_bin ${adem_args[*]} > screen.txt"
+    adem_cmd="cd $adem_dir && OMP_NUM_THREADS=1 /usr/bin/time -v -o time.txt $adem_bin --json -q ${adem_args[*]} > summary.json"
     echo "run.sh: adem: $adem_cmd" >&2
     if (cd "$adem_dir" && OMP_NUM_THREADS=1 /usr/bin/time -v -o time.txt \
-          "$adem_bin" "${adem_args[@]}" > screen.txt 2>&1); then
+          "$adem_bin" --json -q "${adem_args[@]}" > summary.json 2> screen.txt); then
       adem_wall=$(elapsed_s "$(time_field "$adem_dir/time.txt" 'Elapsed (wall clock) time (h:mm:ss or m:ss)')")
       adem_rss=$(time_field "$adem_dir/time.txt" 'Maximum resident set size (kbytes)')
+      adem_cpu=$(time_field "$adem_dir/time.txt" 'Percent of CPU this job got')
+      # adem's own timing of its run, as LAMMPS's "Loop time"
+      adem_loop=$(sed -n 's/^ *"wall_time": *\([0-9.eE+-]*\).*/\1/p' "$adem_dir/summary.json" | head -n 1)
     else
       echo "run.sh: adem-deposit failed; see $adem_dir/screen.txt" >&2
     fi
@@ -154,16 +169,22 @@ mib()  { [ -n "$1" ] && awk -v k="$1" 'BEGIN { printf "%.1f", k / 1024 }' || ech
 echo
 echo "Table S2 deposition: N=$NRELEASE released, K=$K steps between releases, $nsteps steps of dt=$dt s (t=$t_end s), substrate=$SUBSTRATE, one thread"
 echo "particle-steps (released particles): $psteps"
-printf '%-8s %12s %12s %16s %14s\n' code "wall (s)" "loop (s)" "particle-steps/s" "peak RSS (MiB)"
-printf '%-8s %12s %12s %16s %14s\n' LAMMPS "${lmp_wall:--}" "${lmp_loop:--}" "$(rate "$lmp_wall")" "$(mib "$lmp_rss")"
-printf '%-8s %12s %12s %16s %14s\n' adem "${adem_wall:--}" "-" "$(rate "$adem_wall")" "$(mib "$adem_rss")"
-if [ -n "$lmp_loop" ]; then
-  echo "LAMMPS particle-steps/s over its loop time alone: $(rate "$lmp_loop")"
-fi
+fmt='%-8s %12s %12s %16s %14s %6s\n'
+printf "$fmt" code "wall (s)" "loop (s)" "particle-steps/s" "peak RSS (MiB)" "CPU"
+printf "$fmt" LAMMPS "${lmp_wall:--}" "${lmp_loop:--}" "$(rate "$lmp_wall")" "$(mib "$lmp_rss")" "${lmp_cpu:--}"
+printf "$fmt" adem "${adem_wall:--}" "${adem_loop:--}" "$(rate "$adem_wall")" "$(mib "$adem_rss")" "${adem_cpu:--}"
+echo "(wall: the whole process, /usr/bin/time; loop: the code's own timing of its time stepping;"
+echo " particle-steps/s over the wall time; CPU below ~95% means the machine was busy and the time is inflated)"
+echo "particle-steps/s over the loop time alone: LAMMPS $(rate "$lmp_loop"), adem $(rate "$adem_loop")"
+[ -n "$adem_note" ] && echo "NOTE: $adem_note"
 if [ -n "$lmp_wall" ] && [ -n "$adem_wall" ]; then
   awk -v a="$adem_wall" -v l="$lmp_wall" 'BEGIN {
     printf "ratio: adem wall / LAMMPS wall = %.3f  (adem is %.2fx %s)\n",
            a / l, (a < l ? l / a : a / l), (a < l ? "faster" : "slower") }'
+fi
+if [ -n "$lmp_loop" ] && [ -n "$adem_loop" ]; then
+  awk -v a="$adem_loop" -v l="$lmp_loop" 'BEGIN {
+    printf "ratio of loop times: adem / LAMMPS = %.3f\n", a / l }'
 fi
 echo "commands:"
 [ -n "$lmp_cmd" ] && echo "  $lmp_cmd"

@@ -26,6 +26,7 @@
 extern "C" {
 #endif
 
+/* [doc:geom-history] */
 /* One contact at one instant (physics.md 0).  All SI. */
 typedef struct adem_contact_geom {
   double n[3];          /* unit normal from i to j */
@@ -46,6 +47,7 @@ typedef struct adem_contact_history {
   double xi[3];         /* rolling displacement, m (physics.md 4) */
   double phi_t;         /* twist angle, rad (physics.md 5) */
 } adem_contact_history;
+/* [/doc:geom-history] */
 
 /*
  * Geometry of spheres i and j from centres x (m), velocities v (m/s),

@@ -40,6 +40,7 @@
 extern "C" {
 #endif
 
+/* [doc:deposit-def] */
 /* The protocol's parameters.  Fill with adem_deposit_def_default(). */
 typedef struct adem_deposit_def {
   size_t N;                    /* spheres to release, >= 1. Default 1000 (Table S1) */
@@ -63,6 +64,7 @@ typedef struct adem_deposit_def {
                                   rest windows [decided here]. Default 0 */
   unsigned long seed;          /* seed of the random generator. Default 1 */
 } adem_deposit_def;
+/* [/doc:deposit-def] */
 
 adem_deposit_def adem_deposit_def_default(void);
 
@@ -140,6 +142,29 @@ const adem_deposit_def *adem_deposit_get_def(const adem_deposit *dep);
 /* The world being deposited into; valid until adem_deposit_free(). */
 adem_world *adem_deposit_world(adem_deposit *dep);
 const adem_world *adem_deposit_world_const(const adem_deposit *dep);
+
+/*
+ * Checkpoints.  adem_deposit_save() serializes the complete state of a
+ * deposition -- both definitions, the world (every particle, force and
+ * contact history, byte for byte), the protocol's progress and the random
+ * generator's state -- into a new buffer (*data, *size bytes; free() it).
+ * adem_deposit_load() makes a deposition from such a buffer that continues
+ * exactly, bit for bit, as the saved one would have: a run saved, stopped
+ * and loaded ends in the same state as the run never interrupted, for any
+ * number of threads (world.h).
+ *
+ * The format is adem's own and tied to the version: a buffer written by
+ * another adem version, on a machine of another byte order or word size,
+ * or that is truncated or corrupt is refused with ADEM_EFORMAT and a
+ * message saying which.  Writing the buffer to a file (atomically) is the
+ * caller's job; adem-deposit stores it in an HDF5 checkpoint.
+ */
+adem_status adem_deposit_save(const adem_deposit *dep, void **data, size_t *size,
+                              adem_error *err);
+adem_deposit *adem_deposit_load(const void *data, size_t size, adem_error *err);
+
+/* The world definition a deposition runs with (dt resolved). */
+const adem_world_def *adem_deposit_get_world_def(const adem_deposit *dep);
 
 /* The adhesion number Ad = w / (2 rho_p U0^2 r_p) (Li & Marshall 2007). */
 double adem_deposit_adhesion_number(const adem_world_def *world,

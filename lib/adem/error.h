@@ -21,6 +21,7 @@
 extern "C" {
 #endif
 
+/* [doc:status] */
 /* Status codes.  ADEM_OK is zero so that `if (status)` reads "if it failed". */
 typedef enum adem_status {
   ADEM_OK = 0,      /* success */
@@ -28,7 +29,8 @@ typedef enum adem_status {
   ADEM_EDOM,        /* an argument is outside the domain of a function */
   ADEM_ENOMEM,      /* an allocation failed */
   ADEM_EIO,         /* a file could not be read or written */
-  ADEM_EFORMAT      /* a file was read but its content is not what adem expects */
+  ADEM_EFORMAT,     /* a file was read but its content is not what adem expects */
+  ADEM_EUNSTABLE    /* the simulation went unstable (NaN, runaway overlap or speed) */
 } adem_status;
 
 /* Room for one message; long enough for a key, a value and a range. */
@@ -39,6 +41,7 @@ typedef struct adem_error {
   adem_status status;                     /* same value the function returned */
   char message[ADEM_ERROR_MESSAGE_SIZE];  /* NUL-terminated, no trailing newline */
 } adem_error;
+/* [/doc:status] */
 
 /*
  * A short, static, English description of a status code ("invalid

@@ -68,11 +68,12 @@ adem_status adem_integrate_dt_check(const adem_world_def *def, double dt,
 
 /*
  * Advances the world by n_steps steps of adem_world_dt().  Fails with
- * ADEM_ENOMEM if the pair list cannot grow, or ADEM_EINVAL if the
- * neighbour search refuses the positions (a NaN, or a particle through
- * the wall: the simulation has gone unstable); the message names the
- * particle.  The world is then left in the failed step's state (moved,
- * forces not updated): report, inspect or save it, but do not step it on.
+ * ADEM_ENOMEM if the pair list cannot grow, or ADEM_EUNSTABLE if the
+ * neighbour search refuses the positions (not finite, or a centre through
+ * the wall: a step that did not resolve a contact); the message names the
+ * particle and the step.  The world is then left in the failed step's
+ * state (moved, forces not updated): report, inspect or save it, but do
+ * not step it on.
  */
 adem_status adem_integrate_run(adem_world *world, size_t n_steps, adem_error *err);
 

@@ -43,6 +43,7 @@
 extern "C" {
 #endif
 
+/* [doc:world-def] */
 /* How a world is made.  Fill with adem_world_def_default(). */
 typedef struct adem_world_def {
   double L_x, L_y;          /* periods of the box, m, > 0. Default 20e-6 each
@@ -65,9 +66,13 @@ typedef struct adem_world_def {
                                Default 0 */
   double skin;              /* Verlet skin of the pair list, m, > 0; 0 means
                                0.1 r_max [decided here]. Default 0 */
+  int unchecked_dt;         /* 1: accept a dt that cannot resolve a contact.
+                               Only for provoking the instability guard in
+                               tests; never for results. Default 0 */
   int threads;              /* OpenMP threads for this world; 0 = OpenMP's
                                default. Results do not depend on it. Default 0 */
 } adem_world_def;
+/* [/doc:world-def] */
 
 adem_world_def adem_world_def_default(void);
 
@@ -85,6 +90,11 @@ adem_world *adem_world_alloc(const adem_world_def *def, adem_error *err);
 
 /* Frees the world; NULL is a no-op. */
 void adem_world_free(adem_world *world);
+
+/* Changes the number of OpenMP threads (0: OpenMP's default); results do
+   not depend on it.  ADEM_EINVAL for a negative number. */
+adem_status adem_world_set_threads(adem_world *world, int threads,
+                                   adem_error *err);
 
 /* The definition the world was made with, dt resolved (never 0). */
 const adem_world_def *adem_world_get_def(const adem_world *world);

@@ -1,0 +1,628 @@
+/*
+ * h5in.c -- checked readers for HDF5 files that may be hostile (h5in.h).
+ *
+ * The order of every reader is: check the path to the object, open it,
+ * check its type class and shape, allocate, read.  Each step that can
+ * fail writes f->error and unwinds what it opened.  HDF5 clears its error
+ * stack at the start of every API call, H5?close() included, so the
+ * detail of a failed call is taken (h5out_error_detail()) right after it,
+ * before anything is closed.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <errno.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "h5in.h"
+#include "h5out.h"
+
+/* The eight bytes every HDF5 file starts with (after any user block). */
+static const unsigned char signature[8] = { 0x89, 'H', 'D', 'F', '\r', '\n',
+                                            0x1a, '\n' };
+
+/* Room for an object path built from a parent and a link name. */
+#define PATH_SIZE 512
+
+/* Writes "'<file>': <message>" into f->error. */
+static void fail(h5in_file *f, const char *format, ...)
+#if defined(__GNUC__)
+  __attribute__((format(printf, 2, 3)))
+#endif
+  ;
+
+static void fail(h5in_file *f, const char *format, ...)
+{
+  int used = snprintf(f->error, sizeof f->error, "'%s': ", f->path);
+  va_list ap;
+  if (used < 0 || (size_t)used >= sizeof f->error)
+    return;
+  va_start(ap, format);
+  vsnprintf(f->error + used, sizeof f->error - (size_t)used, format, ap);
+  va_end(ap);
+}
+
+/* The same, with ": <HDF5's detail>" appended; call it right after the
+   HDF5 call that failed, before any other HDF5 call. */
+static void fail_hdf5(h5in_file *f, const char *what, const char *object)
+{
+  char detail[256];
+  h5out_error_detail(detail, sizeof detail);
+  fail(f, "%s %s: HDF5 failed: %s", what, object, detail);
+}
+
+/* Plural nouns for what a dataset or attribute holds. */
+static const char *class_name(H5T_class_t c)
+{
+  switch (c) {
+  case H5T_INTEGER: return "integers";
+  case H5T_FLOAT: return "floating-point numbers";
+  case H5T_STRING: return "strings";
+  case H5T_BITFIELD: return "bit fields";
+  case H5T_OPAQUE: return "opaque data";
+  case H5T_COMPOUND: return "compound records";
+  case H5T_REFERENCE: return "references";
+  case H5T_ENUM: return "enumerated values";
+  case H5T_VLEN: return "variable-length sequences";
+  case H5T_ARRAY: return "arrays";
+  default: return "data of an unknown type";
+  }
+}
+
+/* ------------------------------------------------------------------ */
+/* Opening                                                             */
+/* ------------------------------------------------------------------ */
+
+/*
+ * Whether the HDF5 signature is at byte 0, 512, 1024, 2048, ... of the
+ * file (HDF5 allows a user block of a power of two >= 512 bytes before the
+ * superblock).  1 found, 0 not found, -1 a read error (message written).
+ */
+static int find_signature(h5in_file *f, FILE *fp, off_t size)
+{
+  off_t offset;
+  unsigned char head[8];
+  for (offset = 0; offset + 8 <= size; offset = offset ? 2 * offset : 512) {
+    if (fseeko(fp, offset, SEEK_SET) != 0 ||
+        fread(head, 1, sizeof head, fp) != sizeof head) {
+      fail(f, "cannot read: %s",
+           ferror(fp) ? strerror(errno) : "unexpected end of file");
+      return -1;
+    }
+    if (memcmp(head, signature, sizeof head) == 0)
+      return 1;
+  }
+  return 0;
+}
+
+int h5in_open(h5in_file *f, const char *path)
+{
+  struct stat st;
+  FILE *fp;
+  int found;
+
+  f->id = -1;
+  f->path = path;
+  f->error[0] = '\0';
+  /* stat() before fopen(): opening a FIFO would wait for a writer. */
+  if (stat(path, &st) != 0) {
+    fail(f, "cannot open: %s", strerror(errno));
+    return -1;
+  }
+  if (S_ISDIR(st.st_mode)) {
+    fail(f, "is a directory, not an HDF5 file");
+    return -1;
+  }
+  if (!S_ISREG(st.st_mode)) {
+    fail(f, "is not a regular file");
+    return -1;
+  }
+  if (st.st_size == 0) {
+    fail(f, "is empty (0 bytes): not an HDF5 file");
+    return -1;
+  }
+  if ((fp = fopen(path, "rb")) == NULL) {
+    fail(f, "cannot open: %s", strerror(errno));
+    return -1;
+  }
+  found = find_signature(f, fp, st.st_size);
+  fclose(fp);
+  if (found < 0)
+    return -1;
+  if (found == 0) {
+    fail(f, "is not an HDF5 file (%lld bytes without the HDF5 signature)",
+         (long long)st.st_size);
+    return -1;
+  }
+  f->id = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f->id < 0) {
+    char detail[256];
+    h5out_error_detail(detail, sizeof detail);
+    fail(f, "is not a readable HDF5 file (damaged or truncated?): %s", detail);
+    return -1;
+  }
+  return 0;
+}
+
+void h5in_close(h5in_file *f)
+{
+  if (f->id >= 0)
+    H5Fclose(f->id);
+  f->id = -1;
+}
+
+/* ------------------------------------------------------------------ */
+/* Finding objects                                                     */
+/* ------------------------------------------------------------------ */
+
+/* The kind of object an id is, as a word for messages. */
+static const char *kind_name(H5I_type_t t)
+{
+  switch (t) {
+  case H5I_GROUP: return "a group";
+  case H5I_DATASET: return "a dataset";
+  case H5I_DATATYPE: return "a named datatype";
+  default: return "not a group or dataset";
+  }
+}
+
+/*
+ * Opens `object` after checking that each group on its path exists and is
+ * a group.  `what` names it in messages ("dataset"); want is the kind it
+ * must be (H5I_DATASET, H5I_GROUP), or H5I_BADID for any.  Returns the
+ * open object (close with H5Oclose) or -1 with the message written;
+ * *missing (if not NULL) is set to 1 when the failure is that something
+ * does not exist.
+ */
+static hid_t open_object(h5in_file *f, const char *object, const char *what,
+                         H5I_type_t want, int *missing)
+{
+  char prefix[PATH_SIZE];
+  size_t len = strlen(object), k;
+  htri_t exists;
+  hid_t id;
+  H5I_type_t got;
+
+  if (missing)
+    *missing = 0;
+  if (len == 0 || len >= sizeof prefix || object[0] != '/') {
+    fail(f, "%s '%s': not an absolute path", what, object);
+    return -1;
+  }
+  /* Every proper prefix ending before a '/' must be a group. */
+  for (k = 1; k < len; k++) {
+    if (object[k] != '/')
+      continue;
+    memcpy(prefix, object, k);
+    prefix[k] = '\0';
+    exists = H5Lexists(f->id, prefix, H5P_DEFAULT);
+    if (exists < 0) {
+      fail_hdf5(f, "looking for group", prefix);
+      return -1;
+    }
+    if (exists == 0) {
+      if (missing)
+        *missing = 1;
+      fail(f, "%s %s is missing (there is no group %s)", what, object, prefix);
+      return -1;
+    }
+    if ((id = H5Oopen(f->id, prefix, H5P_DEFAULT)) < 0) {
+      fail_hdf5(f, "opening group", prefix);
+      return -1;
+    }
+    got = H5Iget_type(id);
+    H5Oclose(id);
+    if (got != H5I_GROUP) {
+      fail(f, "%s is %s, not a group (looking for %s %s)", prefix,
+           kind_name(got), what, object);
+      return -1;
+    }
+  }
+  if (len > 1) {
+    exists = H5Lexists(f->id, object, H5P_DEFAULT);
+    if (exists < 0) {
+      fail_hdf5(f, "looking for", object);
+      return -1;
+    }
+    if (exists == 0) {
+      if (missing)
+        *missing = 1;
+      fail(f, "%s %s is missing", what, object);
+      return -1;
+    }
+  }
+  if ((id = H5Oopen(f->id, object, H5P_DEFAULT)) < 0) {
+    /* A link that exists but leads nowhere: a dangling soft link, or an
+       external link to a file that is not there. */
+    fail_hdf5(f, "opening", object);
+    return -1;
+  }
+  got = H5Iget_type(id);
+  if (want != H5I_BADID && got != want) {
+    H5Oclose(id);
+    fail(f, "%s is %s, not %s", object, kind_name(got), kind_name(want));
+    return -1;
+  }
+  return id;
+}
+
+int h5in_exists(h5in_file *f, const char *object)
+{
+  int missing;
+  hid_t id = open_object(f, object, "object", H5I_BADID, &missing);
+  if (id < 0)
+    return missing ? 0 : -1;
+  H5Oclose(id);
+  return 1;
+}
+
+/* ------------------------------------------------------------------ */
+/* Attributes                                                          */
+/* ------------------------------------------------------------------ */
+
+/*
+ * Opens attribute `name` of `object` and checks that it holds one value
+ * of class `want`.  Returns the attribute (H5Aclose) and its file type in
+ * *type (H5Tclose), or -1 with the message written.
+ */
+static hid_t open_attr(h5in_file *f, const char *object, const char *name,
+                       H5T_class_t want, hid_t *type)
+{
+  hid_t obj = open_object(f, object, "object", H5I_BADID, NULL), a = -1, space;
+  htri_t exists;
+  hssize_t count;
+  H5T_class_t got;
+  char what[PATH_SIZE + 64];
+
+  *type = -1;
+  if (obj < 0)
+    return -1;
+  snprintf(what, sizeof what, "attribute '%s' of %s", name, object);
+  exists = H5Aexists(obj, name);
+  if (exists < 0) {
+    fail_hdf5(f, "looking for", what);
+    H5Oclose(obj);
+    return -1;
+  }
+  if (exists == 0) {
+    fail(f, "%s is missing", what);
+    H5Oclose(obj);
+    return -1;
+  }
+  a = H5Aopen(obj, name, H5P_DEFAULT);
+  if (a < 0) {
+    fail_hdf5(f, "opening", what);
+    H5Oclose(obj);
+    return -1;
+  }
+  H5Oclose(obj);
+  if ((space = H5Aget_space(a)) < 0) {
+    fail_hdf5(f, "reading the shape of", what);
+    H5Aclose(a);
+    return -1;
+  }
+  count = H5Sget_simple_extent_npoints(space);
+  H5Sclose(space);
+  if ((*type = H5Aget_type(a)) < 0) {
+    fail_hdf5(f, "reading the type of", what);
+    H5Aclose(a);
+    return -1;
+  }
+  got = H5Tget_class(*type);
+  if (got != want) {
+    fail(f, "%s holds %s; expected %s", what, class_name(got), class_name(want));
+  } else if (count != 1) {
+    fail(f, "%s holds %lld values; expected one", what, (long long)count);
+  } else {
+    return a;
+  }
+  H5Tclose(*type);
+  *type = -1;
+  H5Aclose(a);
+  return -1;
+}
+
+int h5in_attr_text(h5in_file *f, const char *object, const char *name,
+                   char **text)
+{
+  hid_t type, a = open_attr(f, object, name, H5T_STRING, &type), mem = -1;
+  char what[PATH_SIZE + 64], *buf = NULL;
+  int failed = 1;
+
+  if (a < 0)
+    return -1;
+  snprintf(what, sizeof what, "attribute '%s' of %s", name, object);
+  if (H5Tis_variable_str(type) > 0) {
+    char *vl = NULL;
+    if ((mem = H5Tcopy(H5T_C_S1)) < 0 || H5Tset_size(mem, H5T_VARIABLE) < 0 ||
+        H5Tset_cset(mem, H5Tget_cset(type)) < 0 || H5Aread(a, mem, &vl) < 0) {
+      fail_hdf5(f, "reading", what);
+    } else {
+      buf = malloc((vl ? strlen(vl) : 0) + 1);
+      if (buf == NULL)
+        fail(f, "out of memory reading %s", what);
+      else {
+        strcpy(buf, vl ? vl : "");
+        failed = 0;
+      }
+      H5free_memory(vl);
+    }
+  } else {
+    /* A fixed-length string, read as it is stored (no conversion) and
+       terminated here: it may be NUL-padded, space-padded or full. */
+    size_t size = H5Tget_size(type);
+    if (size == 0) {
+      fail_hdf5(f, "reading the size of", what);
+    } else if ((buf = malloc(size + 1)) == NULL) {
+      fail(f, "out of memory reading %s (%lu bytes)", what, (unsigned long)size);
+    } else if (H5Aread(a, type, buf) < 0) {
+      fail_hdf5(f, "reading", what);
+    } else {
+      buf[size] = '\0';
+      if (H5Tget_strpad(type) == H5T_STR_SPACEPAD)
+        while (size > 0 && buf[size - 1] == ' ')
+          buf[--size] = '\0';
+      failed = 0;
+    }
+  }
+  if (mem >= 0)
+    H5Tclose(mem);
+  H5Tclose(type);
+  H5Aclose(a);
+  if (failed) {
+    free(buf);
+    return -1;
+  }
+  *text = buf;
+  return 0;
+}
+
+int h5in_attr_double(h5in_file *f, const char *object, const char *name,
+                     double *value)
+{
+  hid_t type, a = open_attr(f, object, name, H5T_FLOAT, &type);
+  double v;
+  int failed;
+  if (a < 0)
+    return -1;
+  failed = H5Aread(a, H5T_NATIVE_DOUBLE, &v) < 0;
+  if (failed) {
+    char what[PATH_SIZE + 64];
+    snprintf(what, sizeof what, "attribute '%s' of %s", name, object);
+    fail_hdf5(f, "reading", what);
+  }
+  H5Tclose(type);
+  H5Aclose(a);
+  if (failed)
+    return -1;
+  *value = v;
+  return 0;
+}
+
+/* ------------------------------------------------------------------ */
+/* Datasets                                                            */
+/* ------------------------------------------------------------------ */
+
+/*
+ * Opens dataset `name` and checks its class, rank (1 if cols = 1, else 2
+ * with cols columns) and, if expect_rows is given, its number of rows.
+ * Returns the dataset (H5Dclose) with its file type in *type (H5Tclose)
+ * and rows in *rows, or -1 with the message written.
+ */
+static hid_t open_dataset(h5in_file *f, const char *name, H5T_class_t want,
+                          size_t cols, const size_t *expect_rows, hid_t *type,
+                          size_t *rows)
+{
+  hid_t set = open_object(f, name, "dataset", H5I_DATASET, NULL), space;
+  hsize_t dims[H5S_MAX_RANK];
+  int rank = -1, want_rank = cols == 1 ? 1 : 2, k;
+  H5S_class_t shape = H5S_NO_CLASS;
+  H5T_class_t got;
+
+  *type = -1;
+  if (set < 0)
+    return -1;
+  if ((*type = H5Dget_type(set)) < 0) {
+    fail_hdf5(f, "reading the type of dataset", name);
+    H5Dclose(set);
+    return -1;
+  }
+  got = H5Tget_class(*type);
+  if (got != want) {
+    fail(f, "dataset %s holds %s; expected %s", name, class_name(got),
+         class_name(want));
+    goto refuse;
+  }
+  if ((space = H5Dget_space(set)) < 0) {
+    fail_hdf5(f, "reading the shape of dataset", name);
+    goto refuse;
+  }
+  shape = H5Sget_simple_extent_type(space);
+  if (shape == H5S_SIMPLE)
+    rank = H5Sget_simple_extent_dims(space, dims, NULL);
+  H5Sclose(space);
+  if (shape == H5S_SCALAR) {
+    fail(f, "dataset %s is a single value; expected %s", name,
+         cols == 1 ? "a 1-D array" : "a 2-D array");
+    goto refuse;
+  }
+  if (shape != H5S_SIMPLE || rank < 0) {
+    fail(f, "dataset %s has no values (null dataspace); expected %s", name,
+         cols == 1 ? "a 1-D array" : "a 2-D array");
+    goto refuse;
+  }
+  if (rank != want_rank || (rank == 2 && dims[1] != cols)) {
+    char text[128] = "";
+    size_t used = 0;
+    for (k = 0; k < rank && used < sizeof text; k++)
+      used += (size_t)snprintf(text + used, sizeof text - used, "%s%llu",
+                               k ? " x " : "", (unsigned long long)dims[k]);
+    if (cols == 1)
+      fail(f, "dataset %s has shape %s; expected a 1-D array", name, text);
+    else
+      fail(f, "dataset %s has shape %s; expected n x %lu", name, text,
+           (unsigned long)cols);
+    goto refuse;
+  }
+  /* Room for rows x cols values of 8 bytes, plus one, in a size_t. */
+  if (dims[0] > (hsize_t)((SIZE_MAX / 8 - 1) / cols)) {
+    fail(f, "dataset %s has %llu rows: too many to hold in memory", name,
+         (unsigned long long)dims[0]);
+    goto refuse;
+  }
+  if (expect_rows && dims[0] != (hsize_t)*expect_rows) {
+    fail(f, "dataset %s has %llu rows; expected %lu, as many as the datasets "
+         "that go with it", name, (unsigned long long)dims[0],
+         (unsigned long)*expect_rows);
+    goto refuse;
+  }
+  *rows = (size_t)dims[0];
+  return set;
+
+refuse:
+  H5Tclose(*type);
+  *type = -1;
+  H5Dclose(set);
+  return -1;
+}
+
+int h5in_doubles(h5in_file *f, const char *name, size_t cols,
+                 const size_t *expect_rows, size_t *rows, double **data)
+{
+  hid_t type, set;
+  size_t n;
+  double *buf;
+  if (cols == 0) {
+    fail(f, "dataset %s: asked for 0 columns", name);
+    return -1;
+  }
+  set = open_dataset(f, name, H5T_FLOAT, cols, expect_rows, &type, &n);
+  if (set < 0)
+    return -1;
+  H5Tclose(type);
+  buf = malloc((n * cols + 1) * sizeof *buf);
+  if (buf == NULL) {
+    fail(f, "out of memory reading dataset %s (%lu values)", name,
+         (unsigned long)(n * cols));
+    H5Dclose(set);
+    return -1;
+  }
+  if (n > 0 &&
+      H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) < 0) {
+    fail_hdf5(f, "reading dataset", name);
+    H5Dclose(set);
+    free(buf);
+    return -1;
+  }
+  H5Dclose(set);
+  *rows = n;
+  *data = buf;
+  return 0;
+}
+
+int h5in_u64s(h5in_file *f, const char *name, const size_t *expect_rows,
+              size_t *rows, unsigned long long **data)
+{
+  hid_t type, set = open_dataset(f, name, H5T_INTEGER, 1, expect_rows, &type, rows);
+  size_t n, k, size;
+  H5T_sign_t sign;
+  unsigned long long *buf;
+  int failed = 0;
+
+  if (set < 0)
+    return -1;
+  n = *rows;
+  size = H5Tget_size(type);
+  sign = H5Tget_sign(type);
+  H5Tclose(type);
+  if (size == 0 || size > 8 || sign == H5T_SGN_ERROR) {
+    fail(f, "dataset %s holds integers of %lu bytes; expected at most 64 bits",
+         name, (unsigned long)size);
+    H5Dclose(set);
+    return -1;
+  }
+  /* long long and unsigned long long have the same size (C99 6.2.5), so
+     a signed dataset is read as long long into the same buffer, checked
+     and reinterpreted value by value. */
+  buf = malloc((n + 1) * sizeof *buf);
+  if (buf == NULL) {
+    fail(f, "out of memory reading dataset %s (%lu values)", name,
+         (unsigned long)n);
+    H5Dclose(set);
+    return -1;
+  }
+  if (n > 0 && sign == H5T_SGN_NONE) {
+    if (H5Dread(set, H5T_NATIVE_ULLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) < 0) {
+      fail_hdf5(f, "reading dataset", name);
+      failed = 1;
+    }
+  } else if (n > 0) {
+    long long *s = (long long *)(void *)buf;
+    if (H5Dread(set, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, s) < 0) {
+      fail_hdf5(f, "reading dataset", name);
+      failed = 1;
+    }
+    for (k = 0; !failed && k < n; k++) {
+      long long v = s[k];
+      if (v < 0) {
+        fail(f, "dataset %s[%lu] = %lld is negative; expected an index >= 0",
+             name, (unsigned long)k, v);
+        failed = 1;
+      } else {
+        buf[k] = (unsigned long long)v;
+      }
+    }
+  }
+  H5Dclose(set);
+  if (failed) {
+    free(buf);
+    return -1;
+  }
+  *data = buf;
+  return 0;
+}
+
+/* ------------------------------------------------------------------ */
+/* A child process as a guard against crashes inside HDF5             */
+/* ------------------------------------------------------------------ */
+
+int h5in_run_isolated(const char *path, int (*work)(void *arg), void *arg)
+{
+  pid_t child, got;
+  int wstatus;
+
+  /* Nothing buffered may be written twice, once by each process. */
+  fflush(stdout);
+  fflush(stderr);
+  child = fork();
+  if (child < 0)
+    return 0;
+  if (child == 0) {
+    int status = work(arg);
+    fflush(stderr);
+    /* _exit(): the parent's atexit handlers (HDF5 registers one) are
+       not the child's to run. */
+    _exit(status == 0 ? 0 : 1);
+  }
+  do
+    got = waitpid(child, &wstatus, 0);
+  while (got < 0 && errno == EINTR);
+  if (got < 0)
+    return 0;
+  if (WIFEXITED(wstatus))
+    return WEXITSTATUS(wstatus) == 0 ? 0 : CLI_EXIT_FAILURE;
+  if (WIFSIGNALED(wstatus)) {
+    cli_error("'%s': reading it crashed the HDF5 library (%s): the file is "
+              "damaged", path, strsignal(WTERMSIG(wstatus)));
+    return CLI_EXIT_FAILURE;
+  }
+  return CLI_EXIT_FAILURE;
+}
