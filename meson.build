@@ -22,6 +22,15 @@ gsl_dep  = dependency('gsl', version : '>= 2.5')
 hdf5_dep = dependency('hdf5', language : 'c')
 omp_dep  = dependency('openmp', required : get_option('openmp'))
 
+# meson test --setup valgrind: every test under valgrind's memcheck, with
+# Check's fork off (so that valgrind sees the test bodies) and errors or
+# leaks failing the test.
+add_test_setup('valgrind',
+  exe_wrapper : ['valgrind', '--error-exitcode=1', '--leak-check=full',
+                 '--errors-for-leak-kinds=definite', '--quiet'],
+  env : ['CK_FORK=no'],
+  timeout_multiplier : 40)
+
 subdir('lib')
 subdir('tools')
 subdir('bench')
