@@ -50,6 +50,10 @@ Modes:
         of every file read, so that Ninja rebuilds the book when any of
         them changes; --stamp touches a file when everything succeeded.
 
+    build_docs.py --run PROGRAM --output F
+        runs an example and records what it printed (the build records,
+        the tests judge: a failing example does not fail the build).
+
     build_docs.py --doxygen DOXYGEN --doxyfile F --stamp F
         runs Doxygen and fails if it failed or wrote any warning.
 """
@@ -402,6 +406,22 @@ def write_html(book, expanded, out, pandoc):
         shutil.copy(os.path.join(book.root, picture), figures)
 
 
+def run_example(program, output):
+    """Records what an example prints, for <!-- output: NAME -->.
+
+    The build only records; judging is the tests' job.  So a failing
+    example does not fail the build: its output is kept with a note of the
+    exit status, and its test (example-NAME) fails."""
+    result = subprocess.run([program], capture_output=True, text=True)
+    text = result.stdout
+    if result.returncode != 0:
+        text += "(exit status %d: this example's test fails)\n" % result.returncode
+        sys.stderr.write(result.stderr)
+    with open(output, "w", encoding="utf-8") as f:
+        f.write(text)
+    return 0
+
+
 def run_doxygen(doxygen, doxyfile, stamp):
     result = subprocess.run([doxygen, doxyfile], capture_output=True,
                             text=True)
@@ -426,10 +446,16 @@ def main():
                         help="directory holding NAME.out of each example")
     parser.add_argument("--depfile")
     parser.add_argument("--stamp")
+    parser.add_argument("--run", help="run this example program ...")
+    parser.add_argument("--output", help="... and write what it printed here")
     parser.add_argument("--doxygen")
     parser.add_argument("--doxyfile")
     args = parser.parse_args()
 
+    if args.run:
+        if not args.output:
+            parser.error("--run needs --output")
+        return run_example(args.run, args.output)
     if args.doxygen:
         if not args.doxyfile or not args.stamp:
             parser.error("--doxygen needs --doxyfile and --stamp")

@@ -14,6 +14,7 @@ docs_opt = get_option('docs')
 # The example programs are compiled and run as tests, in the unit suite
 # too, so ./test.sh and CI run them: an example that stops compiling, or
 # whose physics stops agreeing with the theory, fails the build's tests.
+# [doc:examples]
 examples = {
   'two_spheres' : 'example-two-spheres',
   'own_loop' : 'example-own-loop',
@@ -25,6 +26,7 @@ foreach name, test_name : examples
   example_exes += { name : exe }
   test(test_name, exe, suite : ['unit', 'doc'], timeout : 60)
 endforeach
+# [/doc:examples]
 
 # (a) Every include directive, picture and chapter link resolves, and
 # every tag marker in the sources it names is well formed.  Needs only
@@ -43,8 +45,7 @@ if pandoc.found()
   foreach name, exe : example_exes
     example_outputs += custom_target(name + '-output',
       output : name + '.out',
-      command : [exe],
-      capture : true)
+      command : [python3, build_docs, '--run', exe, '--output', '@OUTPUT@'])
   endforeach
   custom_target('doc-html',
     output : 'html.stamp',
@@ -69,7 +70,7 @@ if doxygen.found()
   doxyfile = configure_file(input : 'Doxyfile.in', output : 'Doxyfile',
                             configuration : doxy_conf)
   custom_target('doc-api',
-    input : [adem_headers, 'doxygen_filter.py'],
+    input : [adem_headers, 'doxygen_filter.py', 'api_mainpage.txt'],
     output : 'api.stamp',
     command : [python3, build_docs, '--doxygen', doxygen,
                '--doxyfile', doxyfile, '--stamp', '@OUTPUT@'],

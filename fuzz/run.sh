@@ -10,6 +10,7 @@
 # directory found (kept in $FUZZ_BUILD_DIR/corpus-<name>/, never written
 # back to the repository), with fuzz/adem-deposit.dict as dictionary.
 #
+# Ends with "N passed, M failed" (one per target), as the test scripts do.
 # Exits nonzero if any target found a crash, a hang (an input that runs
 # longer than 10 s), a leak, a sanitizer report or a broken property
 # (fuzz_check.h); the input is then saved as $FUZZ_BUILD_DIR/crash-*,
@@ -43,6 +44,8 @@ fi
 ninja -C "$build" tools/fuzz_config tools/fuzz_args >/dev/null
 
 status=0
+n_ok=0
+n_failed=0
 for target in "${targets[@]}"; do
   name=${target#fuzz_}
   corpus=$build/corpus-$name
@@ -52,7 +55,7 @@ for target in "${targets[@]}"; do
   set +e
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   "$build/tools/$target" -max_total_time="$seconds" -timeout=10 \
-    -max_len=4096 -rss_limit_mb=2048 -print_final_stats=1 \
+    -max_len=10000 -rss_limit_mb=2048 -print_final_stats=1 \
     -dict="$here/adem-deposit.dict" -artifact_prefix="$build/" \
     "$corpus" "$here/corpus/$name" >"$log" 2>&1
   rc=$?
@@ -65,8 +68,12 @@ for target in "${targets[@]}"; do
     echo "FAIL $target (exit $rc):"
     grep -E -A 12 'PROPERTY BROKEN|ERROR: |SUMMARY: |Test unit written' "$log" | head -n 60
     status=1
+    n_failed=$((n_failed + 1))
   else
     echo "ok   $target: no crash, hang, leak, sanitizer report or broken property"
+    n_ok=$((n_ok + 1))
   fi
 done
+# The line CI adds up with the test suites' counts.
+echo "$n_ok passed, $n_failed failed"
 exit $status

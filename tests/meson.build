@@ -72,3 +72,11 @@ test('adem-analyze', bash,
 h5_same_exe = executable('h5_same', 'h5_same.c', dependencies : [hdf5_dep])
 test('resume', bash, args : [files('test_resume.sh'), adem_deposit_exe, h5_same_exe],
      suite : 'unit', timeout : 300, is_parallel : false)
+
+# adem-deposit (tools/adem-deposit.c, config.c): a table of bad command
+# lines and configuration files, each refused with its exit status and a
+# message naming the key and value; outputs refused before the run; the
+# --print-config round trip; a tiny deposition; SIGINT and SIGTERM.
+test('adem-deposit', bash,
+  args : [files('test_adem_deposit.sh'), adem_deposit_exe],
+  suite : 'unit', timeout : 120)

@@ -155,8 +155,8 @@ adem_status adem_jkr_energy_hat(double d, double *U_hat);
 typedef struct adem_jkr_table adem_jkr_table;
 
 /* Defaults of adem_jkr_table_alloc().  With them the measured maximum
-   error is 4e-13 (force) and 3e-13 (radius), far inside the 1e-8 that
-   physics.md 1 asks for; it falls as n^-4 (tests/test_jkr.c). */
+   error is 7.0e-12 (force) and 4.3e-12 (radius) (`adem-table`), far inside
+   the 1e-8 that physics.md 1 asks for; it falls as n^-4 (tests/test_jkr.c). */
 #define ADEM_JKR_TABLE_DEFAULT_N      1024
 #define ADEM_JKR_TABLE_DEFAULT_D_MAX  64.0
 
