@@ -25,17 +25,24 @@ threaded_suites = [
 test_slow_exe = executable('test_slow', 'test_slow.c',
   dependencies : [adem_dep, check_dep, gsl_dep, m_dep])
 test('table_s2', test_slow_exe, args : ['table_s2'], suite : 'slow',
+     env : ['OMP_WAIT_POLICY=PASSIVE'],
      timeout : 3600, is_parallel : false, priority : 30)
 test('u0_10', test_slow_exe, args : ['u0_10'], suite : 'slow',
+     env : ['OMP_WAIT_POLICY=PASSIVE'],
      timeout : 3600, is_parallel : false, priority : 20)
 test('absolute_table_s2', test_slow_exe, args : ['absolute'], suite : 'slow',
+     env : ['OMP_WAIT_POLICY=PASSIVE'],
      timeout : 3600, is_parallel : false, priority : 10, should_fail : true)
 
 foreach name : unit_suites + threaded_suites
   exe = executable('test_' + name, 'test_' + name + '.c',
     dependencies : [adem_dep, check_dep, gsl_dep, m_dep])
+  # OMP_WAIT_POLICY=PASSIVE: threads waiting at a barrier sleep instead of
+  # spinning, so that a busy machine slows these tests down instead of
+  # stalling them (a spinning thread can hold the core its partner needs).
   test(name, exe, suite : 'unit', timeout : 300,
-       is_parallel : not threaded_suites.contains(name))
+       is_parallel : not threaded_suites.contains(name),
+       env : ['OMP_WAIT_POLICY=PASSIVE'])
 endforeach
 
 # adem-table (tools/adem-table.c): its command line, exit statuses and
