@@ -64,14 +64,22 @@ adem_status adem_integrate_contact_time(const adem_world_def *def, double *T,
   adem_status status;
   double t;
   d.dt = 0;   /* not read here */
-  if ((status = adem_world_def_validate(&d, err)))
+  if ((status = world_def_check_fields(&d, err)))
     return status;
-  adem_jkr_pair(d.r_min, &d.material, d.r_min, &d.material, d.model.w, &pp, NULL);
+  if ((status = adem_jkr_pair(d.r_min, &d.material, d.r_min, &d.material,
+                              d.model.w, &pp, err)))
+    return status;
   t = pair_contact_time(&pp, d.U0);
   if (d.wall) {
-    adem_jkr_pair_wall(d.r_min, &d.material, &d.wall_material, d.model.w, &pw, NULL);
+    if ((status = adem_jkr_pair_wall(d.r_min, &d.material, &d.wall_material,
+                                     d.model.w, &pw, err)))
+      return status;
     t = fmin(t, pair_contact_time(&pw, d.U0));
   }
+  if (!(t > 0 && t < INFINITY))
+    return adem_error_set(err, ADEM_EINVAL, "the contact time T = %g s is not a "
+                          "usable time scale for these parameters (E, rho, r, U0 "
+                          "extreme?)", t);
   if (T != NULL)
     *T = t;
   if (dt_default != NULL)
@@ -168,15 +176,12 @@ static void eval_slot(const adem_world *w, world_slot *s,
    do not depend on it, since no loop's result depends on the threads. */
 #define MIN_PARALLEL_ITEMS 64
 
+#ifdef _OPENMP
 static int n_threads(const adem_world *w)
 {
-#ifdef _OPENMP
   return w->def.threads > 0 ? w->def.threads : omp_get_max_threads();
-#else
-  (void)w;
-  return 1;
-#endif
 }
+#endif
 
 /*
  * The minimum image of a separation d along a periodic axis of period L.

@@ -46,7 +46,7 @@ adem_world_def adem_world_def_default(void)
 
 static int finite_positive(double v) { return v > 0 && v < INFINITY; }
 
-adem_status adem_world_def_validate(const adem_world_def *def, adem_error *err)
+adem_status world_def_check_fields(const adem_world_def *def, adem_error *err)
 {
   adem_status status;
   if (!finite_positive(def->L_x))
@@ -92,9 +92,19 @@ adem_status adem_world_def_validate(const adem_world_def *def, adem_error *err)
   if (def->unchecked_dt != 0 && def->unchecked_dt != 1)
     return adem_error_set(err, ADEM_EINVAL, "unchecked_dt = %d is out of range: "
                           "it must be 0 or 1", def->unchecked_dt);
+  return adem_error_clear(err);
+}
+
+adem_status adem_world_def_validate(const adem_world_def *def, adem_error *err)
+{
+  adem_status status = world_def_check_fields(def, err);
+  if (status)
+    return status;
   if (def->dt > 0 && !def->unchecked_dt)
     return adem_integrate_dt_check(def, def->dt, err);
-  return adem_error_clear(err);
+  /* The pairs the world will form must exist (extreme values can overflow
+     a mass or a modulus), and they give the default time step. */
+  return adem_integrate_contact_time(def, NULL, NULL, err);
 }
 
 /* ---------------------------------------------------------------- */

@@ -68,6 +68,9 @@ struct adem_world {
   double removed;              /* energy of contacts dropped by set_particle */
 };
 
+/* adem_world_def_validate() without the time-step checks (which need it). */
+adem_status world_def_check_fields(const adem_world_def *def, adem_error *err);
+
 /* Folds a slot's dissipation into the world total (the slot leaves). */
 void world_retire_slot(adem_world *w, const world_slot *s);
 
