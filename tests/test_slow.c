@@ -32,19 +32,19 @@
 /*
  * Seed-to-seed scatter of phi and Z (sample standard deviation over the
  * seeds), measured by bench/table_s2.sh (README, "Table S2 as adem
- * measures it"): L = 20 r_p gave 0.0022 and 0.034 over 3 seeds, L = 40 r_p
- * 0.0076 and 0.060 over 2; the larger of the two is used for both.
+ * measures it"): L = 20 r_p gave 0.0022 and 0.034, L = 40 r_p 0.0059 and
+ * 0.086 (3 seeds each); the larger of the two is used for both.
  *
  * Measured with these, test (1) FAILS, and is registered as expected to
  * fail: with N = 1000 the L = 40 r_p bed is only about 10 r_p tall, so
  * the default slab (4 r_p to the 0.9 quantile of the centre heights,
- * physics.md 9) reaches into its loose top, and phi comes out 0.207
- * against 0.246 at L = 20 r_p (3 seeds).  phi(z) of the two beds agrees
+ * physics.md 9) reaches into its loose top, and phi comes out 0.209
+ * against 0.246 at L = 20 r_p, Z 2.42 against 2.67 (3 seeds each).  phi(z) of the two beds agrees
  * below that top (about 0.24 between 2 and 8 um; adem-analyze
  * --profile-csv).  See the README.
  */
-#define SCATTER_PHI 0.0076
-#define SCATTER_Z 0.060
+#define SCATTER_PHI 0.0059
+#define SCATTER_Z 0.086
 
 typedef struct {
   double phi, Z;
