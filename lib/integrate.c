@@ -78,8 +78,9 @@ adem_status adem_integrate_contact_time(const adem_world_def *def, double *T,
   }
   if (!(t > 0 && t < INFINITY))
     return adem_error_set(err, ADEM_EINVAL, "the contact time T = %g s is not a "
-                          "usable time scale for these parameters (E, rho, r, U0 "
-                          "extreme?)", t);
+                          "usable time scale: U0 = %g m/s, r_min = %g m, E = %g Pa, "
+                          "rho = %g kg/m^3 are too extreme for double precision",
+                          t, d.U0, d.r_min, d.material.E, d.material.rho);
   if (T != NULL)
     *T = t;
   if (dt_default != NULL)

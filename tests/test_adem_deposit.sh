@@ -452,7 +452,7 @@ for sig in INT TERM; do
   dir=$work/sig-$sig
   mkdir "$dir"
   set +e
-  "$tool" -q -o "$dir/t.h5" >"$work/out" 2>"$work/err" &
+  "$tool" threads=1 -q -o "$dir/t.h5" >"$work/out" 2>"$work/err" &
   pid=$!
   set -e
   sleep 1

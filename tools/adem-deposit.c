@@ -913,7 +913,8 @@ int main(int argc, char **argv)
   t0 = last_checkpoint = wall_clock();
   while (adem_deposit_get_progress(dep).end == ADEM_DEPOSIT_RUNNING) {
     adem_world *w = adem_deposit_world(dep);
-    size_t before = adem_world_steps(w), budget = 10000;
+    /* Small slices keep the loop responsive to signals and the progress line. */
+    size_t before = adem_world_steps(w), budget = 2000;
     double now;
     if (cfg.snapshot_every > 0 && cfg.snapshot_every - before % cfg.snapshot_every < budget)
       budget = cfg.snapshot_every - before % cfg.snapshot_every;
