@@ -256,7 +256,8 @@ static void report_bad_option(int argc, char **argv, int missing_argument)
   if (missing_argument) {
     cli_error("option '%s' requires an argument (see '%s --help')", given,
               cli_program());
-  } else if (optopt >= 256 || (optopt != 0 && strchr(short_options, optopt))) {
+  } else if (optopt >= 256 || (optopt != 0 && optopt != ':' &&
+                                strchr(short_options, optopt))) {
     /* A known option that takes no argument, given one: "--wall=1". */
     cli_error("option '%s' does not take an argument (see '%s --help')",
               given, cli_program());
