@@ -15,6 +15,11 @@
 # crash (status >= 128) and never HDF5's own error dump.  Ends with
 # "N passed, M failed"; exits nonzero on any failure.
 set -euo pipefail
+# Under AddressSanitizer, ASan's own SEGV handler would turn HDF5's crash
+# on a damaged file (see 'attribute header that crashes HDF5' below) into
+# an ordinary exit, hiding the crash that adem-analyze's isolation must
+# catch; let the crash be a crash.  (Instrumented checks are unaffected.)
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}handle_segv=0"
 
 # Absolute paths: adem-deposit runs in the work directory.
 abs() { case $1 in /*) echo "$1" ;; *) echo "$PWD/$1" ;; esac; }
