@@ -20,20 +20,18 @@ threaded_suites = [
 
 # The acceptance tests of physics.md 10 on full depositions (minutes each):
 # suite 'slow', run by CI and by './test.sh --suite slow', not by ./test.sh.
-# They run in order (priority), one at a time; 'absolute' reuses the L = 20
+# They run in order (priority), one at a time (so OpenMP's spinning wait,
+# the default, costs nothing and gains the second core); 'absolute' reuses the L = 20
 # r_p measurement of 'table_s2'.  'absolute' (physics.md 10) and 'table_s2'
 # (measured: L = 40 r_p comes out looser, see test_slow.c) are expected to
 # fail; meson reports an unexpected pass as a failure.
 test_slow_exe = executable('test_slow', 'test_slow.c',
   dependencies : [adem_dep, check_dep, gsl_dep, m_dep])
 test('table_s2', test_slow_exe, args : ['table_s2'], suite : 'slow',
-     env : ['OMP_WAIT_POLICY=PASSIVE'],
      timeout : 3600, is_parallel : false, priority : 30, should_fail : true)
 test('u0_10', test_slow_exe, args : ['u0_10'], suite : 'slow',
-     env : ['OMP_WAIT_POLICY=PASSIVE'],
      timeout : 3600, is_parallel : false, priority : 20)
 test('absolute_table_s2', test_slow_exe, args : ['absolute'], suite : 'slow',
-     env : ['OMP_WAIT_POLICY=PASSIVE'],
      timeout : 3600, is_parallel : false, priority : 10, should_fail : true)
 
 foreach name : unit_suites + threaded_suites
