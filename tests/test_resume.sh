@@ -26,7 +26,7 @@ for attempt in 1 2; do
   pid=$!
   # wait for a checkpoint, then a random extra moment, then SIGKILL
   for i in $(seq 1 200); do [ -s b.ckpt.h5 ] && break; sleep 0.05; done
-  sleep "0.$((RANDOM % 9 + 1))"
+  sleep "0.0$((RANDOM % 9 + 1))"   # 10-90 ms: well inside a run of ~1 s
   kill -9 $pid 2>/dev/null
   wait $pid 2>/dev/null
   if [ ! -s b.ckpt.h5 ]; then no "attempt $attempt: no checkpoint before the kill"; continue; fi
@@ -46,9 +46,11 @@ done
 
 # SIGTERM: a checkpoint and a message saying how to resume
 rm -f c.h5 c.ckpt.h5
-$deposit $run -q -o c.h5 > c.txt 2>&1 &
+# (signalled right after its first checkpoint, so surely mid-run however
+# fast the machine)
+$deposit $run checkpoint_every=2000 -q -o c.h5 > c.txt 2>&1 &
 pid=$!
-sleep 1
+for i in $(seq 1 400); do [ -s c.ckpt.h5 ] && break; sleep 0.01; done
 kill -TERM $pid
 wait $pid
 status=$?
