@@ -12,6 +12,8 @@ project('adem', 'c',
     'c_std=c99',
     'warning_level=3',        # -Wall -Wextra -pedantic
     'buildtype=release',      # -O3: a deposition is hours of compute
+    'b_lto=true',             # the contact loop inlines the laws of other
+                              # files (ADEM_FLATTEN, lib/internal.h)
     'default_library=both',
   ])
 

@@ -39,7 +39,7 @@ fi
 if [ ! -f "$build/build.ninja" ]; then
   # The unit tests are not needed here; leaks are checked by libFuzzer.
   meson setup "$build" "$root" -Dfuzz=true -Dtests=false -Db_lundef=false \
-    -Dbuildtype=debugoptimized >/dev/null
+    -Dbuildtype=debugoptimized -Db_lto=false >/dev/null
 fi
 ninja -C "$build" tools/fuzz_config tools/fuzz_args >/dev/null
 

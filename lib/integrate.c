@@ -202,7 +202,7 @@ static double min_image(double d, double L)
 }
 
 /* Step 4: every pair slot.  dt = 0 evaluates without advancing histories. */
-static void eval_pairs(adem_world *w, double dt, events *total)
+ADEM_FLATTEN static void eval_pairs(adem_world *w, double dt, events *total)
 {
   size_t made = 0, broken = 0, slips = 0;
   long k, n_slots = (long)w->n_slots;
