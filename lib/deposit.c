@@ -230,6 +230,11 @@ adem_deposit *adem_deposit_alloc(const adem_world_def *world,
     adem_deposit_free(dep);
     return NULL;
   }
+  /* All N spheres' room now: a run that cannot fit fails here, at once. */
+  if (adem_world_reserve(dep->world, d->N, err)) {
+    adem_deposit_free(dep);
+    return NULL;
+  }
   gsl_rng_set(dep->rng, def->seed);
   m = world->material.rho * (4.0 / 3.0) * M_PI * pow(d->r_p, 3);
   dep->kinetic_threshold = d->rest_energy_fraction * (double)d->N * 0.5 * m *

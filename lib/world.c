@@ -12,6 +12,9 @@
  * contact (see world_impl.h), so only its dissipation needs keeping.
  */
 #include <math.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <stdlib.h>
 #include <string.h>
 
@@ -200,6 +203,17 @@ adem_status adem_world_set_threads(adem_world *world, int threads,
   return adem_error_clear(err);
 }
 
+int adem_world_get_threads(const adem_world *world)
+{
+  if (world->def.threads > 0)
+    return world->def.threads;
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
 const adem_world_def *adem_world_get_def(const adem_world *world)
 {
   return &world->def;
@@ -218,7 +232,8 @@ static int grow(void **p, size_t size, size_t cap)
   return 1;
 }
 
-static adem_status reserve_particles(adem_world *w, size_t need)
+/* Room for need particles: exactly need if exact, else by doubling. */
+static adem_status reserve_particles(adem_world *w, size_t need, int exact)
 {
   size_t cap = w->cap ? w->cap : 64;
   int ok = 1, c;
@@ -226,6 +241,8 @@ static adem_status reserve_particles(adem_world *w, size_t need)
     return ADEM_OK;
   while (cap < need)
     cap *= 2;
+  if (exact)
+    cap = need;
   for (c = 0; c < 3; c++) {
     ok = ok && grow((void **)&w->x[c], sizeof(double), cap);
     ok = ok && grow((void **)&w->v[c], sizeof(double), cap);
@@ -242,6 +259,19 @@ static adem_status reserve_particles(adem_world *w, size_t need)
     return ADEM_ENOMEM;
   w->cap = cap;
   return ADEM_OK;
+}
+
+/* Bytes a particle takes in the arrays reserve_particles() grows. */
+#define PARTICLE_BYTES (19 * sizeof(double) + sizeof(world_slot))
+
+adem_status adem_world_reserve(adem_world *world, size_t n, adem_error *err)
+{
+  if (n > ((size_t)-1) / PARTICLE_BYTES ||
+      reserve_particles(world, n, 1) != ADEM_OK)
+    return adem_error_set(err, ADEM_ENOMEM, "out of memory reserving room for "
+                          "%lu particles (%.3g MB)", (unsigned long)n,
+                          (double)n * (double)PARTICLE_BYTES / 1e6);
+  return adem_error_clear(err);
 }
 
 static double wrap(double x, double L)
@@ -298,7 +328,7 @@ adem_status adem_world_add(adem_world *world, const double x[3],
                           r, w->def.r_min, w->def.r_max);
   if ((status = check_state(w, x, v, omega, err)))
     return status;
-  if (reserve_particles(w, i + 1))
+  if (reserve_particles(w, i + 1, 0))
     return adem_error_set(err, ADEM_ENOMEM, "out of memory adding particle %lu",
                           (unsigned long)i);
   w->r[i] = r;
@@ -637,7 +667,7 @@ adem_status world_load(adem_world *w, void *reader, adem_error *err)
                           "and %lu pairs do not fit in its %lu bytes",
                           (unsigned long)n, (unsigned long)n_slots,
                           (unsigned long)b->size);
-  if (reserve_particles(w, n + 1) ||
+  if (reserve_particles(w, n + 1, 0) ||
       (n_slots > w->cap_slots &&
        !grow((void **)&w->slots, sizeof(world_slot), n_slots + 16)))
     return adem_error_set(err, ADEM_ENOMEM, "out of memory restoring %lu particles",

@@ -18,6 +18,11 @@
  *     h5_mutate FILE number NAME VALUE        set root attribute NAME to a
  *                                             double (a text replaced by a
  *                                             number: the wrong type)
+ *     h5_mutate FILE flipraw DATASET K        invert byte K of the dataset's
+ *                                             stored data (its first chunk)
+ *                                             behind HDF5's back, as a bad
+ *                                             disk would: any checksum is
+ *                                             left as it was
  *     h5_mutate FILE new                      create FILE afresh: a valid
  *                                             HDF5 file from "another
  *                                             program" (/data/temperature)
@@ -118,6 +123,47 @@ static int set_value(hid_t file, const char *name, size_t k, const char *text)
   return failed ? -1 : 0;
 }
 
+/* The flipraw operation: where HDF5 stored the first chunk (or the
+   contiguous data) of DATASET, then one byte changed with plain stdio. */
+static int flip_raw(const char *path, const char *name, unsigned long long k)
+{
+  hid_t file, set, dcpl;
+  haddr_t where = HADDR_UNDEF;
+  hsize_t size = 0;
+  FILE *fp;
+  int byte;
+
+  file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0)
+    return die("H5Fopen");
+  set = H5Dopen2(file, name, H5P_DEFAULT);
+  if (set < 0)
+    return die("H5Dopen2");
+  dcpl = H5Dget_create_plist(set);
+  if (H5Pget_layout(dcpl) == H5D_CHUNKED) {
+    hsize_t offset[2];
+    unsigned mask;
+    hid_t space = H5Dget_space(set);
+    if (space < 0 || H5Dget_chunk_info(set, space, 0, offset, &mask, &where, &size) < 0)
+      return die("H5Dget_chunk_info");
+    H5Sclose(space);
+  } else {
+    where = H5Dget_offset(set);
+    size = H5Dget_storage_size(set);
+  }
+  H5Pclose(dcpl);
+  H5Dclose(set);
+  H5Fclose(file);
+  if (where == HADDR_UNDEF || k >= size)
+    return die("flipraw: no such stored byte");
+  fp = fopen(path, "r+b");
+  if (fp == NULL || fseek(fp, (long)(where + k), SEEK_SET) != 0 ||
+      (byte = fgetc(fp)) == EOF || fseek(fp, (long)(where + k), SEEK_SET) != 0 ||
+      fputc(byte ^ 0xff, fp) == EOF || fclose(fp) != 0)
+    return die("flipraw: rewriting the byte");
+  return 0;
+}
+
 int main(int argc, char **argv)
 {
   hid_t file;
@@ -145,6 +191,8 @@ int main(int argc, char **argv)
     H5Tclose(text);
     return (H5Fclose(file) < 0 || failed) ? die("new") : 0;
   }
+  if (strcmp(op, "flipraw") == 0 && argc == 5)
+    return flip_raw(argv[1], argv[3], strtoull(argv[4], NULL, 10));
   file = H5Fopen(argv[1], H5F_ACC_RDWR, H5P_DEFAULT);
   if (file < 0)
     return die("H5Fopen");

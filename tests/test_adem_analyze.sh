@@ -15,6 +15,7 @@
 # crash (status >= 128) and never HDF5's own error dump.  Ends with
 # "N passed, M failed"; exits nonzero on any failure.
 set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 # Under AddressSanitizer, ASan's own SEGV handler would turn HDF5's crash
 # on a damaged file (see 'attribute header that crashes HDF5' below) into
 # an ordinary exit, hiding the crash that adem-analyze's isolation must
@@ -29,40 +30,7 @@ mutate=$(abs "$3")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); echo "ok   $1"; }
-fail() { failed=$((failed + 1)); echo "FAIL $1"; }
-
-# run ARGS...: runs adem-analyze; sets rc, and $work/out, $work/err.
-run() {
-  set +e
-  "$tool" "$@" >"$work/out" 2>"$work/err"
-  rc=$?
-  set -e
-}
-
-# expect NAME RC: the last run exited with RC.
-expect() {
-  if [ "$rc" -eq "$2" ]; then
-    pass "$1: exit $2"
-  else
-    fail "$1: exit $rc, want $2; stderr: $(head -c 300 "$work/err")"
-  fi
-}
-
-# stderr_has NAME TEXT...: the last run's stderr contains each TEXT.
-stderr_has() {
-  local name=$1 text
-  shift
-  for text in "$@"; do
-    if grep -qF -- "$text" "$work/err"; then
-      pass "$name: stderr names '$text'"
-    else
-      fail "$name: stderr lacks '$text': $(head -c 400 "$work/err")"
-    fi
-  done
-}
+source "$here/lib.sh"
 
 # json KEY [FILE]: the value of "KEY": in a JSON summary, as printed.
 json() {
@@ -471,5 +439,4 @@ else
   fail "copies with random bytes: exits$bad_exits"
 fi
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

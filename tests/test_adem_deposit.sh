@@ -133,71 +133,13 @@
 #   DIR/x.xdmf                   2    output: 'DIR/x.xdmf' is also the name of its
 #                                     XDMF sidecar ...: give another extension
 set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 
 tool=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); echo "ok   $1"; }
-fail() { failed=$((failed + 1)); echo "FAIL $1"; }
-
-# run ARGS...: runs the tool; sets rc, and $work/out, $work/err.
-run() {
-  set +e
-  "$tool" "$@" </dev/null >"$work/out" 2>"$work/err"
-  rc=$?
-  set -e
-}
-
-# expect NAME RC: the last run exited with RC.
-expect() {
-  if [ "$rc" -eq "$2" ]; then
-    pass "$1: exit $2"
-  else
-    fail "$1: exit $rc, want $2; stderr: $(head -c 300 "$work/err")"
-  fi
-}
-
-# stderr_has NAME TEXT...: the last run's stderr contains each TEXT.
-stderr_has() {
-  local name=$1 text
-  shift
-  for text in "$@"; do
-    if grep -qF -- "$text" "$work/err"; then
-      pass "$name: stderr names \"$text\""
-    else
-      fail "$name: stderr lacks \"$text\": $(head -c 300 "$work/err")"
-    fi
-  done
-}
-
-# stdout_has NAME TEXT...
-stdout_has() {
-  local name=$1 text
-  shift
-  for text in "$@"; do
-    if grep -qF -- "$text" "$work/out"; then
-      pass "$name: stdout has \"$text\""
-    else
-      fail "$name: stdout lacks \"$text\""
-    fi
-  done
-}
-
-# only_files NAME DIR FILE...: DIR holds exactly these files (no temporaries).
-only_files() {
-  local name=$1 dir=$2 got want
-  shift 2
-  got=$(cd "$dir" && ls -A | sort | tr '\n' ' ')
-  want=$(printf '%s\n' "$@" | sed '/^$/d' | sort | tr '\n' ' ')
-  if [ "$got" = "$want" ]; then
-    pass "$name: directory holds only '${want% }'"
-  else
-    fail "$name: directory holds '$got', want '$want'"
-  fi
-}
+source "$here/lib.sh"
 
 # trim TEXT: TEXT without blanks at either end.
 trim() {
@@ -471,5 +413,4 @@ for sig in INT TERM; do
   only_files "SIG$sig" "$dir" t.ckpt.h5
 done
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

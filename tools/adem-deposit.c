@@ -93,7 +93,12 @@ static void print_help(void)
     "finished, a checkpoint is written, and the run stops with a message saying\n"
     "how to resume.  After a complete run the checkpoint is removed.  If the run\n"
     "goes unstable (NaN, overlap > 0.5 r_p, speed > 100 U0) it stops and leaves\n"
-    "its state in <checkpoint>.failed for inspection.\n"
+    "its state in <checkpoint>.failed for inspection.  If a checkpoint cannot be\n"
+    "written (disk full, file size limit) the run stops and the last good\n"
+    "checkpoint is left as it was; if the result cannot be written at the end,\n"
+    "the final state goes to the checkpoint, so that --resume only has to write\n"
+    "the result again.  A checkpoint carries checksums (HDF5's Fletcher-32): a\n"
+    "damaged one is refused, never continued from.\n"
     "\n"
     "Exit status: 0 done; 1 the run or the output failed, or was interrupted\n"
     "(no output file is left behind); 2 bad command line or configuration\n"
@@ -326,7 +331,7 @@ static int write_result(const char *path, const run_config *cfg,
              h5out_attr_u64(file, "steps", adem_world_steps(w)) ||
              h5out_attr_double(file, "dt", adem_world_dt(w)) ||
              h5out_attr_u64(file, "seed", cfg->deposit.seed) ||
-             h5out_attr_u64(file, "threads", (unsigned long long)cfg->world.threads) ||
+             h5out_attr_u64(file, "threads", (unsigned long long)adem_world_get_threads(w)) ||
              h5out_attr_u64(file, "rereleased", p.rereleased) ||
              h5out_attr_double(file, "wall_time", wall_time) ||
              h5out_attr_double(file, "Ad", adem_deposit_adhesion_number(&cfg->world,
@@ -471,6 +476,15 @@ static void json_string(FILE *out, const char *text)
   fputc('"', out);
 }
 
+/* A number for JSON, which has no NaN or infinity: those become null. */
+static void json_number(FILE *out, const char *format, double v)
+{
+  if (isfinite(v))
+    fprintf(out, format, v);
+  else
+    fputs("null", out);
+}
+
 static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *dep,
                           const analysis *a, double wall_time, double psteps,
                           const char *path, int json)
@@ -479,23 +493,30 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
   adem_deposit_progress p = adem_deposit_get_progress(dep);
   adem_world_stats s = adem_world_get_stats(w);
   double Ad = adem_deposit_adhesion_number(&cfg->world, &cfg->deposit);
+  /* A resumed run that had already ended has taken no steps here. */
+  double rate = wall_time > 0 ? psteps / wall_time : 0;
+  int threads = adem_world_get_threads(w);
   size_t k;
   if (json) {
     fprintf(out, "{\n  \"adem_version\": \"%s\",\n  \"output\": ", adem_version());
     json_string(out, path);
     fprintf(out, ",\n");
-    fprintf(out, "  \"N\": %lu,\n  \"Ad\": %.6g,\n  \"dt\": %.6g,\n  \"steps\": %lu,\n",
-            (unsigned long)cfg->deposit.N, Ad, adem_world_dt(w),
+    fprintf(out, "  \"N\": %lu,\n  \"Ad\": ", (unsigned long)cfg->deposit.N);
+    json_number(out, "%.6g", Ad);
+    fprintf(out, ",\n  \"dt\": %.6g,\n  \"steps\": %lu,\n", adem_world_dt(w),
             (unsigned long)adem_world_steps(w));
     fprintf(out, "  \"time\": %.6g,\n  \"end\": \"%s\",\n", p.time,
             adem_deposit_end_name(p.end));
     if (a->slab_ok) {
-      fprintf(out, "  \"slab\": [%.6g, %.6g],\n  \"phi\": %.6g,\n  \"Z\": %.6g,\n",
-              a->slab.z_lo, a->slab.z_hi, a->phi, a->zstats.Z);
-      fprintf(out, "  \"n_in_slab\": %lu,\n  \"P_Z\": [", (unsigned long)a->zstats.n_in_slab);
-      for (k = 0; k < Z_BINS; k++)
-        fprintf(out, "%s%.6g", k ? ", " : "",
-                (double)a->Z_hist[k] / (double)a->zstats.n_in_slab);
+      fprintf(out, "  \"slab\": [%.6g, %.6g],\n  \"phi\": ", a->slab.z_lo, a->slab.z_hi);
+      json_number(out, "%.6g", a->phi);
+      fprintf(out, ",\n  \"Z\": ");
+      json_number(out, "%.6g", a->zstats.Z);
+      fprintf(out, ",\n  \"n_in_slab\": %lu,\n  \"P_Z\": [", (unsigned long)a->zstats.n_in_slab);
+      for (k = 0; k < Z_BINS; k++) {
+        fputs(k ? ", " : "", out);
+        json_number(out, "%.6g", (double)a->Z_hist[k] / (double)a->zstats.n_in_slab);
+      }
       fprintf(out, "],\n");
     } else {
       fprintf(out, "  \"phi\": null,\n  \"Z\": null,\n  \"slab_note\": ");
@@ -507,8 +528,8 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
     fprintf(out, "  \"rereleased\": %lu,\n  \"z_in_moves\": %lu,\n  \"z_in\": %.6g,\n",
             (unsigned long)p.rereleased, (unsigned long)p.z_in_moves, p.z_in);
     fprintf(out, "  \"wall_time\": %.3f,\n  \"particle_steps_per_second\": %.4g,\n",
-            wall_time, psteps / wall_time);
-    fprintf(out, "  \"threads\": %d\n}\n", cfg->world.threads);
+            wall_time, rate);
+    fprintf(out, "  \"threads\": %d\n}\n", threads);
     return;
   }
   fprintf(out, "adem-deposit %s: %lu spheres, r_p = %g m, U0 = %g m/s, w = %g J/m^2, "
@@ -536,7 +557,7 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
   fprintf(out, "  re-released                 %lu (z_in moved up %lu times, now %.4g m)\n",
           (unsigned long)p.rereleased, (unsigned long)p.z_in_moves, p.z_in);
   fprintf(out, "  wall time                   %.1f s, %.3g particle-steps/s, %d thread(s)\n",
-          wall_time, psteps / wall_time, cfg->world.threads);
+          wall_time, rate, threads);
   fprintf(out, "  output                      %s\n", path);
 }
 
@@ -633,6 +654,18 @@ static void checkpoint_free(checkpoint *c)
   free(c->configuration);
   free(c->state);
   snapshots_free(&c->snaps);
+}
+
+static int read_checkpoint(const char *path, checkpoint *c);
+
+/* read_checkpoint() for h5in_run_isolated(): reads, checks, forgets. */
+static int probe_checkpoint(void *path)
+{
+  checkpoint c;
+  int status = read_checkpoint(path, &c);
+  if (status == 0)
+    checkpoint_free(&c);
+  return status;
 }
 
 static int read_checkpoint(const char *path, checkpoint *c)
@@ -815,7 +848,11 @@ static int parse_options(int argc, char **argv, run_config *cfg, options *o,
                 "from the checkpoint (key=value may change output, threads, ...)");
       return CLI_EXIT_USAGE;
     }
-    if ((status = read_checkpoint(o->resume, ckpt)) != 0)
+    /* A damaged file can crash HDF5 itself: read it first in a child
+       process (h5in.h), then, if that went well, here. */
+    if ((status = h5in_run_isolated(o->resume, probe_checkpoint,
+                                    (void *)o->resume)) != 0 ||
+        (status = read_checkpoint(o->resume, ckpt)) != 0)
       return status;
     saved = config_default();
     if ((status = config_read_buffer(&saved, o->resume, ckpt->configuration,
@@ -839,6 +876,22 @@ static int parse_options(int argc, char **argv, run_config *cfg, options *o,
 }
 
 /* Frees what main() holds and returns status. */
+/*
+ * After a checkpoint could not be written (write_checkpoint() has said
+ * why): says what there is to resume from.  good is the last checkpoint
+ * known complete (NULL if none), of step good_step.
+ */
+static void say_last_good(const char *good, size_t good_step)
+{
+  if (good != NULL)
+    cli_error("the last good checkpoint, of step %lu, is intact in '%s': once "
+              "there is room, continue with: adem-deposit --resume '%s'",
+              (unsigned long)good_step, good, good);
+  else
+    cli_error("no checkpoint had been written yet: there is nothing to resume "
+              "from");
+}
+
 static int finish(adem_deposit *dep, snapshots *snaps, int status)
 {
   adem_deposit_free(dep);
@@ -857,6 +910,8 @@ int main(int argc, char **argv)
   snapshots snaps = { NULL, 0, 0 };
   double t0, last_print = 0, last_checkpoint, psteps = 0, wall_time;
   int status, progress;
+  const char *good = NULL;     /* the last checkpoint known complete */
+  size_t good_step = 0;
   char xdmf[CONFIG_PATH_MAX + 8];
 
   cli_set_program("adem-deposit");
@@ -900,6 +955,8 @@ int main(int argc, char **argv)
       cli_error("--resume '%s': %s", o.resume, err.message);
       return finish(NULL, &snaps, CLI_EXIT_FAILURE);
     }
+    good = o.resume;
+    good_step = adem_world_steps(adem_deposit_world(dep));
   } else {
     dep = adem_deposit_alloc(&cfg.world, &cfg.deposit, &err);
     if (dep == NULL) {
@@ -909,6 +966,10 @@ int main(int argc, char **argv)
   }
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
+  /* A file outgrowing the size limit (ulimit -f) would otherwise kill the
+     process where it writes; ignored, the write fails with EFBIG and is
+     reported like a full disk, the previous checkpoint intact. */
+  signal(SIGXFSZ, SIG_IGN);
   progress = !o.quiet && isatty(STDERR_FILENO);
   t0 = last_checkpoint = wall_clock();
   while (adem_deposit_get_progress(dep).end == ADEM_DEPOSIT_RUNNING) {
@@ -931,6 +992,10 @@ int main(int argc, char **argv)
         strcpy(cfg.checkpoint, failed_path);
         if (write_checkpoint(&cfg, dep, &snaps) == 0)
           cli_error("the state at the failure is in '%s' (for inspection)", failed_path);
+      } else {
+        /* Out of memory, most likely: the state is not worth keeping (it
+           may be half a step), the last checkpoint is. */
+        say_last_good(good, good_step);
       }
       return finish(dep, &snaps, CLI_EXIT_FAILURE);
     }
@@ -944,8 +1009,12 @@ int main(int argc, char **argv)
     if (interrupted ||
         (cfg.checkpoint_every > 0 && adem_world_steps(w) % cfg.checkpoint_every == 0) ||
         (cfg.checkpoint_seconds > 0 && now - last_checkpoint >= cfg.checkpoint_seconds)) {
-      if ((status = write_checkpoint(&cfg, dep, &snaps)) != 0)
+      if ((status = write_checkpoint(&cfg, dep, &snaps)) != 0) {
+        say_last_good(good, good_step);
         return finish(dep, &snaps, status);
+      }
+      good = cfg.checkpoint;
+      good_step = adem_world_steps(w);
       last_checkpoint = now;
     }
     if (interrupted) {
@@ -968,14 +1037,25 @@ int main(int argc, char **argv)
 
   if ((status = analyse(adem_deposit_world(dep), &cfg, &a)) == 0) {
     status = write_result(cfg.output, &cfg, dep, &a, &snaps, wall_time);
-    if (status == 0)
-      status = write_xdmf(cfg.output, adem_world_get_view(adem_deposit_world(dep)).n);
+    if (status == 0 && (status = write_xdmf(cfg.output,
+                                            adem_world_get_view(adem_deposit_world(dep)).n)) != 0)
+      remove(cfg.output);   /* a result without its sidecar is not left either */
     if (status == 0) {
       /* The result is complete: the checkpoint has served its purpose. */
       remove(cfg.checkpoint);
       print_summary(stdout, &cfg, dep, &a, wall_time, psteps, cfg.output, o.json);
     }
     analysis_free(&a);
+  }
+  if (status != 0) {
+    /* The run is done but its result is not written (a full disk, a lost
+       directory): keep the final state, so that nothing is simulated twice. */
+    if (write_checkpoint(&cfg, dep, &snaps) == 0)
+      cli_error("the final state is in '%s': write the result with: adem-deposit "
+                "--resume '%s' (add output=PATH to write it elsewhere)",
+                cfg.checkpoint, cfg.checkpoint);
+    else
+      say_last_good(good, good_step);
   }
   return finish(dep, &snaps, status);
 }

@@ -70,20 +70,47 @@ int h5out_attr_i64(hid_t loc, const char *name, long long value)
   return attr(loc, name, H5T_STD_I64LE, H5T_NATIVE_LLONG, &value);
 }
 
+/*
+ * Every dataset that holds data is chunked and carries HDF5's Fletcher-32
+ * checksum, which HDF5 verifies on every read: a result or checkpoint
+ * whose bytes were changed on disk (a bad sector, a partial copy) is then
+ * refused on reading ("data error detected by Fletcher32 checksum")
+ * instead of being read as other numbers.  For a checkpoint this is what
+ * makes a damaged state fail loudly: its doubles have no invalid values.
+ * Chunks of about CHUNK_BYTES keep the overhead small (one 4-byte sum per
+ * chunk) [decided here].
+ */
+#define CHUNK_BYTES (1u << 20)
+
 static int dataset(hid_t loc, const char *name, hid_t file_type, hid_t mem_type,
                    const void *data, size_t rows, size_t cols, const char *units,
                    const char *description)
 {
-  hsize_t dims[2];
-  hid_t space, set;
+  hsize_t dims[2], chunk[2];
+  hid_t space, set, dcpl;
   int failed;
   dims[0] = rows;
   dims[1] = cols;
   space = H5Screate_simple(cols == 1 ? 1 : 2, dims, NULL);
   if (space < 0)
     return -1;
-  set = H5Dcreate2(loc, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT,
-                   H5P_DEFAULT);
+  dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  if (dcpl < 0) {
+    H5Sclose(space);
+    return -1;
+  }
+  failed = 0;
+  if (rows * cols > 0) {   /* an empty dataset has nothing to protect */
+    size_t row_bytes = cols * H5Tget_size(file_type);
+    chunk[0] = row_bytes < CHUNK_BYTES ? CHUNK_BYTES / row_bytes : 1;
+    if (chunk[0] > rows)
+      chunk[0] = rows;
+    chunk[1] = cols;
+    failed = H5Pset_chunk(dcpl, cols == 1 ? 1 : 2, chunk) < 0 ||
+             H5Pset_fletcher32(dcpl) < 0;
+  }
+  set = failed ? -1 : H5Dcreate2(loc, name, file_type, space, H5P_DEFAULT, dcpl,
+                                 H5P_DEFAULT);
   failed = set < 0 ||
            (rows * cols > 0 &&
             H5Dwrite(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) ||
@@ -91,6 +118,7 @@ static int dataset(hid_t loc, const char *name, hid_t file_type, hid_t mem_type,
            (description && h5out_attr_text(set, "description", description) < 0);
   if (set >= 0)
     failed |= H5Dclose(set) < 0;
+  failed |= H5Pclose(dcpl) < 0;
   failed |= H5Sclose(space) < 0;
   return failed ? -1 : 0;
 }

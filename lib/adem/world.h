@@ -96,8 +96,22 @@ void adem_world_free(adem_world *world);
 adem_status adem_world_set_threads(adem_world *world, int threads,
                                    adem_error *err);
 
+/* The number of threads a step uses: the one set, or for 0 OpenMP's
+   default (omp_get_max_threads(): OMP_NUM_THREADS, else the cores); 1 in a
+   build without OpenMP. */
+int adem_world_get_threads(const adem_world *world);
+
 /* The definition the world was made with, dt resolved (never 0). */
 const adem_world_def *adem_world_get_def(const adem_world *world);
+
+/*
+ * Makes room for n particles in all (so that adding up to n of them
+ * allocates nothing for the particles themselves; the pair list still
+ * grows with the contacts).  A code that knows how many spheres it will
+ * add calls this first, so that running out of memory happens at once,
+ * not hours into a run.  ADEM_ENOMEM with the size in the message.
+ */
+adem_status adem_world_reserve(adem_world *world, size_t n, adem_error *err);
 
 /*
  * Adds a sphere of radius r (m, in [r_min, r_max]) at x (m), with velocity
