@@ -80,6 +80,14 @@ h5_same_exe = executable('h5_same', 'h5_same.c', dependencies : [hdf5_dep])
 test('resume', bash, args : [files('test_resume.sh'), adem_deposit_exe, h5_same_exe],
      suite : 'unit', timeout : 300, is_parallel : false)
 
+# When things go wrong (tests/test_failures.sh): hostile checkpoints for
+# --resume (a table of them, each refused with a message, never a crash), a
+# full disk (ulimit -f) keeps the last good checkpoint, a lost output
+# directory keeps the final state, and out of memory fails at once.
+test('failures', bash,
+  args : [files('test_failures.sh'), adem_deposit_exe, h5_same_exe, h5_mutate_exe],
+  suite : 'unit', timeout : 300, is_parallel : false)
+
 # adem-deposit (tools/adem-deposit.c, config.c): a table of bad command
 # lines and configuration files, each refused with its exit status and a
 # message naming the key and value; outputs refused before the run; the

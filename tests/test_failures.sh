@@ -1,0 +1,231 @@
+#!/usr/bin/env bash
+# test_failures.sh -- adem-deposit loses nothing when things go wrong
+# (issue: nothing lost).
+#
+#     test_failures.sh ADEM_DEPOSIT H5_SAME H5_MUTATE
+#
+# 1. Hostile checkpoints given to --resume, each refused with exit 1 and a
+#    message, never a crash, and no output written:
+#
+#    checkpoint                          exit  message contains
+#    ----------------------------------  ----  ------------------------------
+#    truncated to half                   1     is not a readable HDF5 file
+#    one stored byte of /state flipped   1     Fletcher32 checksum
+#    one stored byte of the snapshots    1     Fletcher32 checksum
+#    /state deleted                      1     dataset /state is missing
+#    /state holding doubles              1     /state
+#    a value > 255 in /state             1     (the blob's own checks)
+#    creator is another program's        1     not as an adem-deposit checkpoint
+#    an HDF5 file of another program     1     creator
+#    an attribute header that crashes    1     crashed the HDF5 library (or
+#      HDF5 (read in a child process)          HDF5's refusal)
+#    20 copies with 4 random bytes each  0/1   never a crash
+#
+# 2. A full disk (a file size limit, ulimit -f, between the sizes of two
+#    checkpoints): the run stops with exit 1 naming the checkpoint and the
+#    cause, the last good checkpoint is intact, no temporary is left, and
+#    resuming from it ends bit for bit where the run never stopped would.
+# 3. The output's directory lost during the run: the result cannot be
+#    written, the final state goes to the checkpoint, and --resume with
+#    another output writes the identical result without stepping again.
+# 4. Out of memory (ulimit -v) for a large N: refused at once with the
+#    size it needed, exit 1.
+#
+# Ends with "N passed, M failed"; exits nonzero on any failure.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+# Let HDF5's crash on a damaged file be a crash under AddressSanitizer (see
+# test_adem_analyze.sh): it is what the child-process read must catch.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}handle_segv=0"
+
+abs() { case $1 in /*) echo "$1" ;; *) echo "$PWD/$1" ;; esac; }
+tool=$(abs "$1")
+same=$(abs "$2")
+mutate=$(abs "$3")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+source "$here/lib.sh"
+cd "$work"
+
+run_cfg="N=60 H=25e-6 L=10e-6 seed=2385 threads=1"
+
+# wait_for FILE PID: until FILE exists (or the process PID has ended).
+wait_for() {
+  local i
+  for i in $(seq 1 1000); do
+    [ -s "$1" ] && return 0
+    kill -0 "$2" 2>/dev/null || return 0
+    sleep 0.01
+  done
+}
+
+# --- a good checkpoint to damage -------------------------------------------
+set +e
+"$tool" $run_cfg checkpoint_every=2000 snapshot_every=500 -q -o g.h5 >/dev/null 2>&1 &
+pid=$!
+wait_for g.ckpt.h5 $pid
+kill -9 $pid 2>/dev/null
+wait $pid 2>/dev/null
+set -e
+if [ -s g.ckpt.h5 ]; then
+  mv g.ckpt.h5 good.ckpt.h5
+  pass "a checkpoint to damage ($(stat -c %s good.ckpt.h5) bytes)"
+else
+  fail "no checkpoint was written to damage"
+fi
+
+# hostile NAME FILE TEXT: --resume FILE exits 1 naming TEXT, writes nothing.
+hostile() {
+  rm -f h.h5 h.xdmf
+  run --resume "$2" -q -o h.h5
+  if [ "$rc" -ge 128 ]; then
+    fail "$1: crashed (exit $rc)"
+    return
+  fi
+  expect "$1" 1
+  stderr_has "$1" "$3"
+  [ ! -e h.h5 ] && pass "$1: no output" || fail "$1: wrote h.h5"
+}
+
+# damaged NAME MUTATION...: a copy of the good checkpoint, changed by h5_mutate.
+damaged() {
+  local name=$1
+  shift
+  cp good.ckpt.h5 bad.h5
+  if ! "$mutate" bad.h5 "$@" 2> mutate.err; then
+    fail "$name: h5_mutate $*: $(cat mutate.err)"
+    return 1
+  fi
+}
+
+head -c $(( $(stat -c %s good.ckpt.h5) / 2 )) good.ckpt.h5 > half.h5
+hostile "truncated to half" half.h5 "is not a readable HDF5 file"
+damaged "flipped byte in /state" flipraw /state 100 &&
+  hostile "flipped byte in /state" bad.h5 "Fletcher32 checksum"
+damaged "flipped byte in the snapshots" flipraw /snapshot_position 7 &&
+  hostile "flipped byte in the snapshots" bad.h5 "Fletcher32 checksum"
+damaged "/state deleted" delete /state &&
+  hostile "/state deleted" bad.h5 "dataset /state is missing"
+damaged "/state of doubles" replace /state f64 100 1 &&
+  hostile "/state of doubles" bad.h5 "/state"
+damaged "a value > 255 in /state" set /state 10 300 &&
+  hostile "a value > 255 in /state" bad.h5 "bad.h5"
+damaged "creator of another program" text creator "someone else" &&
+  hostile "creator of another program" bad.h5 "not as an adem-deposit checkpoint"
+"$mutate" other.h5 new
+hostile "HDF5 file of another program" other.h5 "creator"
+
+# The attribute header that crashes HDF5 1.10 (test_adem_analyze.sh): the
+# child process takes the crash, the run is refused with a message.
+cp good.ckpt.h5 crash.h5
+offset=$(grep -obUaP "configuration\x00" crash.h5 | head -n 1 | cut -d: -f1)
+printf '\377' | dd of=crash.h5 bs=1 seek=$((offset - 3)) conv=notrunc status=none
+rm -f h.h5
+run --resume crash.h5 -q -o h.h5
+if [ "$rc" -eq 1 ] && grep -qE "crashed the HDF5 library|crash.h5" "$work/err"; then
+  pass "attribute header that crashes HDF5: exit 1 ($(head -c 120 "$work/err"))"
+else
+  fail "attribute header that crashes HDF5: exit $rc, $(head -c 300 "$work/err")"
+fi
+
+# Random damage: whatever it hits, never a crash.  (Exit 0 is possible when
+# the bytes land where HDF5 stores nothing that is read.)
+size=$(stat -c %s good.ckpt.h5)
+crashes=0 bad=0
+for copy in $(seq 1 20); do
+  cp good.ckpt.h5 rnd.h5
+  for k in 1 2 3 4; do
+    printf "\\$(printf %03o $((RANDOM % 256)))" |
+      dd of=rnd.h5 bs=1 seek=$(( (RANDOM * 32768 + RANDOM) % size )) conv=notrunc status=none
+  done
+  run --resume rnd.h5 -q -o r.h5 checkpoint=rnd.ckpt.h5
+  rm -f r.h5 r.xdmf rnd.ckpt.h5
+  [ "$rc" -ge 128 ] && bad=$((bad + 1))
+  [ "$rc" -ne 0 ] && [ "$rc" -ne 1 ] && bad=$((bad + 1))
+  grep -q "crashed the HDF5 library" "$work/err" && crashes=$((crashes + 1))
+done
+[ "$bad" -eq 0 ] && pass "20 randomly damaged copies: exit 0 or 1, never a crash ($crashes HDF5 crashes caught)" \
+                 || fail "randomly damaged copies: $bad ended otherwise"
+
+# --- a full disk --------------------------------------------------------------
+# The reference: the same run never stopped.
+"$tool" $run_cfg snapshot_every=10 -q -o ref.h5 > /dev/null 2>&1 &&
+  pass "reference run" || fail "reference run"
+
+# The size of some checkpoint k of this run (killed just after it)...
+set +e
+"$tool" $run_cfg snapshot_every=10 checkpoint_every=2000 -q -o p.h5 >/dev/null 2>&1 &
+pid=$!
+wait_for p.ckpt.h5 $pid
+kill -9 $pid 2>/dev/null
+wait $pid 2>/dev/null
+set -e
+if [ -s p.ckpt.h5 ]; then
+  probe=$(stat -c %s p.ckpt.h5)
+  # ... and a limit above it but below checkpoint k + 1, which holds 200 more
+  # snapshots (at least 48 bytes each).
+  limit_kb=$(( probe / 1024 + 4 ))
+  mkdir disk
+  set +e
+  (ulimit -f "$limit_kb"; exec "$tool" $run_cfg snapshot_every=10 \
+     checkpoint_every=2000 -q -o disk/f.h5 checkpoint=disk/f.ckpt.h5) \
+    > full.out 2> full.err
+  rc=$?
+  set -e
+  cp full.err "$work/err"
+  expect "full disk" 1
+  stderr_has "full disk" "disk/f.ckpt.h5" "File too large" "last good checkpoint"
+  only_files "full disk" disk f.ckpt.h5
+  if [ -s disk/f.ckpt.h5 ] && [ "$(stat -c %s disk/f.ckpt.h5)" -le $((limit_kb * 1024)) ]; then
+    pass "full disk: the last good checkpoint is there, within the limit"
+    run --resume disk/f.ckpt.h5 -q
+    expect "full disk: resume with room" 0
+    if out=$("$same" ref.h5 disk/f.h5); then
+      pass "full disk: resumed result identical to the run never stopped ($out)"
+    else
+      fail "full disk: resumed result differs: $out"
+    fi
+  else
+    fail "full disk: no good checkpoint left ($(ls -l disk))"
+  fi
+else
+  fail "full disk: no checkpoint to measure"
+fi
+
+# --- the output's directory lost -----------------------------------------------
+mkdir lost
+set +e
+"$tool" $run_cfg snapshot_every=10 checkpoint_every=2000 -q -o lost/l.h5 \
+  checkpoint=l.ckpt.h5 > lost.out 2> lost.err &
+pid=$!
+wait_for l.ckpt.h5 $pid
+rm -rf lost
+wait $pid
+rc=$?
+set -e
+cp lost.err "$work/err"
+expect "output directory lost" 1
+stderr_has "output directory lost" "lost/l.h5" "final state is in 'l.ckpt.h5'" "--resume"
+run --resume l.ckpt.h5 -q output=found.h5
+expect "output directory lost: resume" 0
+if out=$("$same" ref.h5 found.h5); then
+  pass "output directory lost: result identical ($out)"
+else
+  fail "output directory lost: result differs: $out"
+fi
+[ ! -e l.ckpt.h5 ] && pass "output directory lost: checkpoint removed after the result" \
+                   || fail "output directory lost: checkpoint left"
+
+# --- out of memory ------------------------------------------------------------
+set +e
+(ulimit -v 400000; exec "$tool" N=3000000 L=2e-3 threads=1 -q -o big.h5) \
+  > oom.out 2> oom.err
+rc=$?
+set -e
+cp oom.err "$work/err"
+expect "out of memory" 1
+stderr_has "out of memory" "out of memory" "3000000 particles"
+[ ! -e big.h5 ] && [ ! -e big.ckpt.h5 ] && pass "out of memory: nothing written" \
+                                     || fail "out of memory: files left"
+
+finish
