@@ -30,7 +30,11 @@ omp_dep  = dependency('openmp', required : get_option('openmp'))
 add_test_setup('valgrind',
   exe_wrapper : ['valgrind', '--error-exitcode=1', '--leak-check=full',
                  '--errors-for-leak-kinds=definite', '--quiet'],
-  env : ['CK_FORK=no'],
+  # The tools' test scripts run each tool under valgrind too (tests/lib.sh,
+  # run()), with a status of their own for a memcheck error.
+  env : ['CK_FORK=no',
+         'ADEM_TOOL_WRAPPER=valgrind --error-exitcode=99 --leak-check=full ' +
+         '--errors-for-leak-kinds=definite --quiet'],
   timeout_multiplier : 40)
 
 subdir('lib')

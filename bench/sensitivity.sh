@@ -8,9 +8,10 @@ source "$(dirname "$0")/lib.sh"
 OUT=${OUT:-bench/results/sensitivity}
 mkdir -p "$OUT"
 specs=("default:seed=1")
-for v in 0.005 0.02 0.05 0.1; do specs+=("theta_crit_$v:theta_crit=$v"); done
-for v in 0.1 0.6 1; do specs+=("mu_f_$v:mu_f=$v"); done
-for v in 0 0.1 1; do specs+=("alpha_n_$v:alpha_n=$v"); done
+# The ends of each range the issue names (the default is in between).
+for v in 0.005 0.1; do specs+=("theta_crit_$v:theta_crit=$v"); done
+for v in 0.1 1; do specs+=("mu_f_$v:mu_f=$v"); done
+for v in 0 1; do specs+=("alpha_n_$v:alpha_n=$v"); done
 for v in 1e7 1e9; do specs+=("E_$v:E=$v"); done
 echo "running ${#specs[@]} depositions, $JOBS at a time, into $OUT" >&2
 run_all "${specs[@]}"

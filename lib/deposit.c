@@ -478,7 +478,7 @@ adem_status adem_deposit_advance(adem_deposit *dep, size_t max_steps,
 /* ---------------------------------------------------------------- */
 
 #define CHECKPOINT_MAGIC "ADEMCKP1"
-#define CHECKPOINT_FORMAT 1u
+#define CHECKPOINT_FORMAT 2u   /* 2: adem_world_def.wall_w */
 
 /* What must match between the writer and the reader of a checkpoint. */
 typedef struct {

@@ -72,7 +72,7 @@ adem_status adem_integrate_contact_time(const adem_world_def *def, double *T,
   t = pair_contact_time(&pp, d.U0);
   if (d.wall) {
     if ((status = adem_jkr_pair_wall(d.r_min, &d.material, &d.wall_material,
-                                     d.model.w, &pw, err)))
+                                     world_def_wall_w(&d), &pw, err)))
       return status;
     t = fmin(t, pair_contact_time(&pw, d.U0));
   }

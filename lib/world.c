@@ -37,6 +37,7 @@ adem_world_def adem_world_def_default(void)
   d.gravity = 9.81;           /* Table S1 */
   d.material = adem_material_default();
   d.wall_material = d.material;   /* physics.md 6 */
+  d.wall_w = -1;                  /* model.w, physics.md 6 */
   d.model = adem_model_default();
   d.r_min = d.r_max = 1e-6;   /* Table S1 */
   d.U0 = 0.5;                 /* Table S2 */
@@ -67,6 +68,10 @@ adem_status world_def_check_fields(const adem_world_def *def, adem_error *err)
   if (!(def->gravity >= 0 && def->gravity < INFINITY))
     return adem_error_set(err, ADEM_EINVAL, "gravity = %g is out of range: g "
                           "(m/s^2) must be >= 0 and finite", def->gravity);
+  if (!(def->wall_w < INFINITY))   /* NaN too; any negative value means model.w */
+    return adem_error_set(err, ADEM_EINVAL, "wall_w = %g is out of range: the "
+                          "work of adhesion with the wall (J/m^2) must be >= 0 "
+                          "and finite (or < 0: the spheres' w)", def->wall_w);
   if ((status = adem_material_validate(&def->material, "material", err)) ||
       (status = adem_material_validate(&def->wall_material, "wall_material", err)) ||
       (status = adem_model_validate(&def->model, "model", err)))
@@ -339,7 +344,8 @@ adem_status adem_world_add(adem_world *world, const double x[3],
   memset(s, 0, sizeof *s);
   s->i = i;
   s->j = ADEM_WORLD_WALL;
-  adem_jkr_pair_wall(r, &w->def.material, &w->def.wall_material, w->def.model.w,
+  adem_jkr_pair_wall(r, &w->def.material, &w->def.wall_material,
+                     world_def_wall_w(&w->def),
                      &s->pair, NULL);
   w->n = i + 1;
   place(w, i, x, v, omega);

@@ -68,6 +68,12 @@ struct adem_world {
   double removed;              /* energy of contacts dropped by set_particle */
 };
 
+/* The work of adhesion of the sphere-wall pair (def->wall_w < 0: model.w). */
+static inline double world_def_wall_w(const adem_world_def *def)
+{
+  return def->wall_w < 0 ? def->model.w : def->wall_w;
+}
+
 /* adem_world_def_validate() without the time-step checks (which need it). */
 adem_status world_def_check_fields(const adem_world_def *def, adem_error *err);
 

@@ -21,9 +21,12 @@ finish() {
 }
 
 # run ARGS...: runs $tool with no input; sets rc, and $work/out, $work/err.
+# Under `meson test --setup valgrind` ADEM_TOOL_WRAPPER is valgrind (with
+# --error-exitcode=99), so every run here is checked by memcheck too: an
+# error or leak makes the exit status 99, which no expectation accepts.
 run() {
   set +e
-  "$tool" "$@" </dev/null >"$work/out" 2>"$work/err"
+  ${ADEM_TOOL_WRAPPER:-} "$tool" "$@" </dev/null >"$work/out" 2>"$work/err"
   rc=$?
   set -e
 }

@@ -31,6 +31,7 @@
 #   rho=nan                      2    command line: rho: 'nan' is not allowed: the
 #                                     value must be a finite number
 #   E=inf                        2    command line: E: 'inf' is not allowed: ...
+#   wall_w=nan                   2    command line: wall_w: 'nan' is not allowed: ...
 #   r_p=1e-6m                    2    command line: r_p: '1e-6m' is not a number:
 #                                     unexpected 'm' after '1e-6'
 #   U0                           2    command line: 'U0' is not key=value
@@ -195,6 +196,7 @@ done <<'EOF'
 2 | seed=99999999999999999999999 | seed: '99999999999999999999999' is out of range
 2 | rho=nan                      | rho: 'nan' is not allowed
 2 | E=inf                        | E: 'inf' is not allowed
+2 | wall_w=nan                   | wall_w: 'nan' is not allowed
 2 | r_p=1e-6m                    | r_p: '1e-6m' is not a number
 2 | U0                           | 'U0' is not key=value
 2 | threads=5000                 | threads: '5000' is out of range | [0, 4096]

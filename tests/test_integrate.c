@@ -272,6 +272,43 @@ START_TEST(test_rest_on_wall)
 }
 END_TEST
 
+START_TEST(test_rest_on_hertz_wall)
+{
+  /* wall_w = 0: the substrate is a Hertz wall (no adhesion, the spheres
+     still adhere to each other).  A sphere set down on it settles where
+     (4/3) E* R^(1/2) delta^(3/2) = m g, an overlap far below the adhesive
+     wall's of test_rest_on_wall. */
+  adem_world_def d = adem_world_def_default();
+  adem_world *w;
+  adem_pair pw;
+  adem_world_view view;
+  double x[3] = { 5e-6, 5e-6, r_p }, v[3] = { 0, 0, 0 }, m, delta_eq;
+  adem_world_contact contact;
+  d.wall_w = 0;
+  w = adem_world_alloc(&d, NULL);
+  ck_assert_ptr_nonnull(w);
+  ck_assert_int_eq(adem_world_add(w, x, v, NULL, r_p, NULL), ADEM_OK);
+  ck_assert_int_eq(adem_integrate_run(w, 20000, NULL), ADEM_OK);
+  view = adem_world_get_view(w);
+  m = view.m[0];
+  adem_jkr_pair_wall(r_p, &d.material, &d.wall_material, 0.0, &pw, NULL);
+  delta_eq = pow(3.0 * m * d.gravity / (4.0 * pw.E_eff * sqrt(pw.R)), 2.0 / 3.0);
+  ck_assert_uint_eq(adem_world_get_contacts(w, &contact, 1), 1);
+  ck_assert(contact.j == ADEM_WORLD_WALL);
+  ck_assert_rel_to(contact.delta, delta_eq, 1e-6, delta_eq);
+  ck_assert_rel_to(contact.F_n, m * d.gravity, 1e-3, m * d.gravity);
+  adem_world_free(w);
+
+  /* and the value is checked */
+  d.wall_w = NAN;
+  {
+    adem_error err;
+    ck_assert_ptr_null(adem_world_alloc(&d, &err));
+    ck_assert_ptr_nonnull(strstr(err.message, "wall_w = nan"));
+  }
+}
+END_TEST
+
 START_TEST(test_spin_stops_by_rolling_resistance)
 {
   /*
@@ -487,6 +524,7 @@ static Suite *integrate_suite(void)
   tcase_add_test(tc, test_energy_jkr_balance);
   tcase_add_test(tc, test_momentum_gas);
   tcase_add_test(tc, test_rest_on_wall);
+  tcase_add_test(tc, test_rest_on_hertz_wall);
   tcase_add_test(tc, test_spin_stops_by_rolling_resistance);
   tcase_add_test(tc, test_oblique_impact_slides_then_sticks);
   tcase_add_test(tc, test_periodic_wrap_keeps_contact);

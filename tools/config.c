@@ -46,6 +46,7 @@ static const key_def keys[] = {
   { "theta_crit", T_DOUBLE, F(world.model.theta_crit), "rad", "critical rolling angle (SI: 0.01)" },
   { "alpha_n", T_DOUBLE, F(world.model.alpha_n), "", "normal damping coefficient (physics.md 2: 0.4); or give e_n" },
   { "e_n", T_DOUBLE, F(e_n), "", "restitution coefficient in (0, 1], mapped to alpha_n by Marshall's fit; 0: use alpha_n" },
+  { "wall_w", T_DOUBLE, F(world.wall_w), "J/m^2", "work of adhesion with the substrate; -1: the same as w (physics.md 6); 0: a Hertz (non-adhesive) wall, off which a cohesive bed can bounce (the quiet rest rule may then end a run in flight: set rest_energy_fraction)" },
   { "break_rule", T_BREAK_RULE, F(world.model.break_rule), "", "when a contact breaks: displacement (at -delta_C, default) or load (at F = -F_C)" },
   /* the box and the protocol */
   { "U0", T_DOUBLE, F(deposit.U0), "m/s", "release speed (Table S2: 0.5)" },
@@ -373,7 +374,8 @@ int config_resolve(run_config *cfg)
       (adem_jkr_pair(r_p, &cfg->world.material, r_p, &cfg->world.material,
                      cfg->world.model.w, &pair, &err) ||
        adem_jkr_pair_wall(r_p, &cfg->world.material, &cfg->world.wall_material,
-                          cfg->world.model.w, &pair, &err))) {
+                          cfg->world.wall_w < 0 ? cfg->world.model.w : cfg->world.wall_w,
+                          &pair, &err))) {
     cli_error("two spheres of r_p = %g m, rho = %g kg/m^3, E = %g Pa, nu = %g "
               "are out of the range double precision can handle (%s): change "
               "these values", r_p, cfg->world.material.rho, cfg->world.material.E,

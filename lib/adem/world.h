@@ -53,6 +53,11 @@ typedef struct adem_world_def {
   double gravity;           /* g along -z, m/s^2, >= 0. Default 9.81 (Table S1) */
   adem_material material;   /* of every particle. Default adem_material_default() */
   adem_material wall_material; /* of the wall. Default: the particles' (physics.md 6) */
+  double wall_w;            /* work of adhesion between a sphere and the wall,
+                               J/m^2, >= 0 and finite; < 0 means model.w, the
+                               spheres' own.  0 makes the wall a Hertz
+                               (non-adhesive) substrate.  Default -1: the
+                               same as the spheres (physics.md 6) */
   adem_model model;         /* sphere-sphere and sphere-wall interaction.
                                Default adem_model_default() */
   double r_min, r_max;      /* the smallest and largest radius that will be
