@@ -12,8 +12,11 @@
 #   NRELEASE        particles released (default 1000; the run lasts
 #                   NRELEASE release intervals)
 #   SEED            random seed for both codes (default 12345)
-#   SUBSTRATE       lattice (default: a monolayer of 100 fixed spheres, adhesive)
-#                   or hertzwall (a non-adhesive Hertz wall); see README.md
+#   SUBSTRATE       hertzwall (default: a non-adhesive Hertz wall, in both
+#                   codes: adem's wall_w=0) or lattice (a monolayer of 100
+#                   fixed adhesive spheres; adem has no fixed spheres, so
+#                   it then runs on its adhesive wall and the report says
+#                   so); see README.md
 #   ADEM_BUILD_DIR  adem's build directory, relative to the repository root
 #                   or absolute (default build)
 #   OUT             where the runs write (default: a new /tmp/adem-vs-lammps.*)
@@ -33,7 +36,7 @@ root=$(cd "$here/../.." && pwd)
 
 NRELEASE=${NRELEASE:-1000}
 SEED=${SEED:-12345}
-SUBSTRATE=${SUBSTRATE:-lattice}
+SUBSTRATE=${SUBSTRATE:-hertzwall}
 ADEM_BUILD_DIR=${ADEM_BUILD_DIR:-build}
 case "$ADEM_BUILD_DIR" in /*) adem_build=$ADEM_BUILD_DIR ;; *) adem_build=$root/$ADEM_BUILD_DIR ;; esac
 OUT=${OUT:-$(mktemp -d /tmp/adem-vs-lammps.XXXXXX)}
@@ -121,17 +124,14 @@ adem_args=(
   time_limit="$t_end" rest_window="$t_end" rest_energy_fraction=0
 )
 # The substrate options adem needs for a like-for-like run (README.md,
-# "Substrate").  Until adem-deposit lists the key 'substrate' in
-# --help-config, adem runs on its own adhesive JKR wall and the report
-# says that the substrates differ.
+# "Substrate").
 case "$SUBSTRATE" in
-  # 10 x 10 square monolayer of fixed spheres of radius r_p, centres at
-  # z = r_p, adhesive with the particles' model, m* = m_i against them,
-  # fixed-fixed pairs skipped, no wall.
-  lattice)   adem_substrate=(substrate=lattice) ;;
+  # 10 x 10 square monolayer of fixed spheres: adem has no fixed spheres,
+  # so it runs on its adhesive JKR wall, and the report says so.
+  lattice)   adem_substrate=() ;;
   # a plane wall at z = 0 with w = 0 (Hertz): no adhesion, no rolling
   # resistance, F_crit = mu_f |F_ne|; particles still adhere to each other.
-  hertzwall) adem_substrate=(substrate=wall wall_w=0) ;;
+  hertzwall) adem_substrate=(wall_w=0) ;;
 esac
 
 adem_wall=""; adem_loop=""; adem_rss=""; adem_cpu=""; adem_cmd=""; adem_note=""
@@ -139,10 +139,10 @@ if [ "${SKIP_ADEM:-0}" != 1 ]; then
   if [ ! -x "$adem_bin" ]; then
     echo "run.sh: $adem_bin does not exist (build adem-deposit first); skipping adem" >&2
   else
-    if "$adem_bin" --help-config 2>/dev/null | grep -q '^ *substrate '; then
+    if [ "$SUBSTRATE" = hertzwall ]; then
       adem_args+=("${adem_substrate[@]}")
     else
-      adem_note="adem has no 'substrate' option yet: it ran on its adhesive JKR wall, LAMMPS on SUBSTRATE=$SUBSTRATE"
+      adem_note="adem has no fixed-sphere substrate: it ran on its adhesive JKR wall, LAMMPS on SUBSTRATE=$SUBSTRATE"
       echo "run.sh: WARNING: $adem_note" >&2
     fi
     adem_dir=$OUT/adem
