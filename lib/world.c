@@ -103,11 +103,29 @@ adem_status world_def_check_fields(const adem_world_def *def, adem_error *err)
   return adem_error_clear(err);
 }
 
+/* The largest neck reach allowed, as a fraction of r_min [decided here:
+   the instability guard's overlap bound, deposit.h]. */
+#define MAX_NECK_REACH 0.5
+
 adem_status adem_world_def_validate(const adem_world_def *def, adem_error *err)
 {
   adem_status status = world_def_check_fields(def, err);
+  adem_pair pair;
   if (status)
     return status;
+  /* JKR theory is for deformations small against the radius; a neck that
+     reaches half a radius (a very soft or very sticky material) is far
+     outside it, and the neighbour search and the guards assume it is not. */
+  if ((status = adem_jkr_pair(def->r_min, &def->material, def->r_min,
+                              &def->material, def->model.w, &pair, err)))
+    return status;
+  if (!(pair.delta_c < MAX_NECK_REACH * def->r_min))
+    return adem_error_set(err, ADEM_EINVAL, "w = %g J/m^2 with E = %g Pa and "
+                          "r = %g m give a neck reach delta_C = %g m = %.3g r: "
+                          "JKR theory assumes deformations small against the "
+                          "radius, and adem needs delta_C < %g r: raise E or "
+                          "lower w", def->model.w, def->material.E, def->r_min,
+                          pair.delta_c, pair.delta_c / def->r_min, MAX_NECK_REACH);
   if (def->dt > 0 && !def->unchecked_dt)
     return adem_integrate_dt_check(def, def->dt, err);
   /* The pairs the world will form must exist (extreme values can overflow

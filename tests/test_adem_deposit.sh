@@ -47,6 +47,9 @@
 #                                     must be > 0 and finite
 #   E=0                          2    material.E = 0 is out of range: Young's modulus
 #                                     (Pa) must be > 0 and finite
+#   E=1e4                        2    w = 0.03 J/m^2 with E = 10000 Pa ... give a
+#                                     neck reach delta_C = 3.9e-06 m = 3.9 r: ...
+#                                     raise E or lower w
 #   nu=0.5                       2    material.nu = 0.5 is out of range: the Poisson
 #                                     ratio must be in (-1, 0.5)
 #   nu=-1                        2    material.nu = -1 is out of range: ...
@@ -205,6 +208,8 @@ done <<'EOF'
 # out of range: the field, the value, the allowed range
 2 | U0=-1                        | U0 = -1 is out of range | > 0
 2 | E=0                          | E = 0 is out of range | Young's modulus
+2 | E=1e4                        | neck reach delta_C | raise E or lower w
+2 | E=1e-300                     | neck reach delta_C | E = 1e-300 Pa
 2 | nu=0.5                       | nu = 0.5 is out of range | (-1, 0.5)
 2 | nu=-1                        | nu = -1 is out of range | (-1, 0.5)
 2 | rho=-2500                    | rho = -2500 is out of range | density

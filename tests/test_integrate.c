@@ -493,6 +493,11 @@ START_TEST(test_world_errors)
   d.gravity = NAN;
   ck_assert_ptr_null(adem_world_alloc(&d, &err));
   ck_assert_ptr_nonnull(strstr(err.message, "gravity = nan"));
+  d = adem_world_def_default();
+  d.material.E = 1.0e4;   /* a neck reaching 3.9 r: far outside JKR theory */
+  ck_assert_ptr_null(adem_world_alloc(&d, &err));
+  ck_assert_ptr_nonnull(strstr(err.message, "neck reach delta_C"));
+  ck_assert_ptr_nonnull(strstr(err.message, "E = 10000"));
 
   d = adem_world_def_default();
   w = adem_world_alloc(&d, &err);

@@ -198,6 +198,7 @@ int cli_atomic_open(cli_atomic *out, const char *opt, const char *path)
 
   out->path = out->tmp = NULL;
   out->fp = NULL;
+  out->opt = opt;
   if (base[0] == '\0')
     return write_error(opt, path, "that is a directory name, not a file "
                        "name");
@@ -272,7 +273,7 @@ int cli_atomic_commit(cli_atomic *out)
     e = errno;
   }
   if (step != NULL) {
-    write_error(NULL, out->path, "%s failed: %s", step,
+    write_error(out->opt, out->path, "%s failed: %s", step,
                 strerror(e != 0 ? e : EIO));
     cli_atomic_abort(out);
     return CLI_EXIT_FAILURE;

@@ -106,6 +106,7 @@ typedef struct cli_atomic {
   char *path;  /* the final name, as given */
   char *tmp;   /* the temporary name: same directory, ".<base>.tmpXXXXXX" */
   FILE *fp;    /* stream open for writing on tmp */
+  const char *opt;  /* the option or key it is for, in messages (may be NULL) */
 } cli_atomic;
 
 /*
