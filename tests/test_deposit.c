@@ -283,14 +283,20 @@ static Suite *deposit_suite(void)
 {
   Suite *s = suite_create("deposit");
   TCase *tc = tcase_create("core");
+  /* The longer depositions (several N = 150 runs) are a case of their own,
+     so that a slow checker (valgrind in CI) can leave them out with
+     CK_RUN_CASE=core; "core" still runs whole depositions (N = 80). */
+  TCase *runs = tcase_create("runs");
   tcase_set_timeout(tc, 240);
+  tcase_set_timeout(runs, 240);
   tcase_add_test(tc, test_validation);
   tcase_add_test(tc, test_resolve_and_adhesion_number);
-  tcase_add_test(tc, test_small_deposition);
-  tcase_add_test(tc, test_reproducible_and_thread_independent);
   tcase_add_test(tc, test_checkpoint_bitwise);
   tcase_add_test(tc, test_checkpoint_refused);
+  tcase_add_test(runs, test_small_deposition);
+  tcase_add_test(runs, test_reproducible_and_thread_independent);
   suite_add_tcase(s, tc);
+  suite_add_tcase(s, runs);
   return s;
 }
 

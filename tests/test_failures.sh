@@ -12,6 +12,7 @@
 #    truncated to half                   1     is not a readable HDF5 file
 #    one stored byte of /state flipped   1     Fletcher32 checksum
 #    one stored byte of the snapshots    1     Fletcher32 checksum
+#    one byte of the configuration text  1     Fletcher32 checksum
 #    /state deleted                      1     dataset /state is missing
 #    /state holding doubles              1     /state
 #    a value > 255 in /state             1     (the blob's own checks)
@@ -59,14 +60,22 @@ wait_for() {
   done
 }
 
+# killed_after CKPT ARGS...: runs the tool with ARGS until its checkpoint
+# CKPT exists, then kills it (-9: no checkpoint of its own on the way out).
+killed_after() {
+  local ckpt=$1 pid
+  shift
+  set +e
+  "$tool" "$@" >/dev/null 2>&1 &
+  pid=$!
+  wait_for "$ckpt" $pid
+  kill -9 $pid 2>/dev/null
+  wait $pid 2>/dev/null
+  set -e
+}
+
 # --- a good checkpoint to damage -------------------------------------------
-set +e
-"$tool" $run_cfg checkpoint_every=2000 snapshot_every=500 -q -o g.h5 >/dev/null 2>&1 &
-pid=$!
-wait_for g.ckpt.h5 $pid
-kill -9 $pid 2>/dev/null
-wait $pid 2>/dev/null
-set -e
+killed_after g.ckpt.h5 $run_cfg checkpoint_every=2000 snapshot_every=500 -q -o g.h5
 if [ -s g.ckpt.h5 ]; then
   mv g.ckpt.h5 good.ckpt.h5
   pass "a checkpoint to damage ($(stat -c %s good.ckpt.h5) bytes)"
@@ -104,6 +113,8 @@ damaged "flipped byte in /state" flipraw /state 100 &&
   hostile "flipped byte in /state" bad.h5 "Fletcher32 checksum"
 damaged "flipped byte in the snapshots" flipraw /snapshot_position 7 &&
   hostile "flipped byte in the snapshots" bad.h5 "Fletcher32 checksum"
+damaged "flipped byte in the configuration" flipraw /configuration_text 20 &&
+  hostile "flipped byte in the configuration" bad.h5 "Fletcher32 checksum"
 damaged "/state deleted" delete /state &&
   hostile "/state deleted" bad.h5 "dataset /state is missing"
 damaged "/state of doubles" replace /state f64 100 1 &&
@@ -115,10 +126,11 @@ damaged "creator of another program" text creator "someone else" &&
 "$mutate" other.h5 new
 hostile "HDF5 file of another program" other.h5 "creator"
 
-# The attribute header that crashes HDF5 1.10 (test_adem_analyze.sh): the
+# An attribute header that crashes HDF5 1.10 (as in test_adem_analyze.sh;
+# here that of "creator", which --resume reads first): the
 # child process takes the crash, the run is refused with a message.
 cp good.ckpt.h5 crash.h5
-offset=$(grep -obUaP "configuration\x00" crash.h5 | head -n 1 | cut -d: -f1)
+offset=$(grep -obUaP "creator\x00" crash.h5 | head -n 1 | cut -d: -f1)
 printf '\377' | dd of=crash.h5 bs=1 seek=$((offset - 3)) conv=notrunc status=none
 rm -f h.h5
 run --resume crash.h5 -q -o h.h5
@@ -153,13 +165,7 @@ done
   pass "reference run" || fail "reference run"
 
 # The size of some checkpoint k of this run (killed just after it)...
-set +e
-"$tool" $run_cfg snapshot_every=10 checkpoint_every=2000 -q -o p.h5 >/dev/null 2>&1 &
-pid=$!
-wait_for p.ckpt.h5 $pid
-kill -9 $pid 2>/dev/null
-wait $pid 2>/dev/null
-set -e
+killed_after p.ckpt.h5 $run_cfg snapshot_every=10 checkpoint_every=2000 -q -o p.h5
 if [ -s p.ckpt.h5 ]; then
   probe=$(stat -c %s p.ckpt.h5)
   # ... and a limit above it but below checkpoint k + 1, which holds 200 more

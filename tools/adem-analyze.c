@@ -159,23 +159,6 @@ static void print_help(void)
     FORCE_BINS_TARGET);
 }
 
-/* The option that getopt_long() could not accept, for its message. */
-static void report_bad_option(int argc, char **argv, int missing_argument)
-{
-  const char *given = (optind > 0 && optind <= argc) ? argv[optind - 1] : "?";
-  if (missing_argument)
-    cli_error("option '%s' requires an argument (see '%s --help')", given,
-              cli_program());
-  else if (optopt >= 256)
-    cli_error("option '%s' does not take an argument (see '%s --help')",
-              given, cli_program());
-  else if (optopt != 0)
-    cli_error("unknown option '-%c' (see '%s --help')", optopt, cli_program());
-  else
-    cli_error("unknown or ambiguous option '%s' (see '%s --help')", given,
-              cli_program());
-}
-
 /* A number with lo < v (or lo <= v) and v <= hi; `rule` says so in words. */
 static int parse_in(const char *opt, const char *text, double lo,
                     int lo_inclusive, double hi, const char *rule,
@@ -253,10 +236,10 @@ static int parse_options(int argc, char **argv, options *o)
       printf("adem-analyze (adem) %s\n", adem_version());
       return -1;
     case ':':
-      report_bad_option(argc, argv, 1);
+      cli_report_bad_option(argc, argv, 1, short_options);
       return CLI_EXIT_USAGE;
     default:
-      report_bad_option(argc, argv, 0);
+      cli_report_bad_option(argc, argv, 0, short_options);
       return CLI_EXIT_USAGE;
     }
   }

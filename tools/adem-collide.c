@@ -448,43 +448,6 @@ static int parse_range(const char *opt, const char *text, const char *unit,
   return 0;
 }
 
-/* The option that getopt_long() could not accept, for its message. */
-static void report_bad_option(int argc, char **argv, int missing_argument)
-{
-  const char *given = (optind > 0 && optind <= argc) ? argv[optind - 1] : "?";
-  if (missing_argument) {
-    cli_error("option '%s' requires an argument (see '%s --help')", given,
-              cli_program());
-  } else if (optopt >= 256 || (optopt != 0 && optopt != ':' &&
-                                strchr(short_options, optopt))) {
-    cli_error("option '%s' does not take an argument (see '%s --help')",
-              given, cli_program());
-  } else if (optopt != 0) {
-    cli_error("unknown option '-%c' (see '%s --help')", optopt,
-              cli_program());
-  } else {
-    cli_error("unknown or ambiguous option '%s' (see '%s --help')", given,
-              cli_program());
-  }
-}
-
-/* The name of option c in messages: "--radius", or "-q/--quiet". */
-static const char *option_name(int c)
-{
-  static char names[sizeof long_options / sizeof long_options[0]][24];
-  size_t k;
-  for (k = 0; long_options[k].name != NULL; k++)
-    if (long_options[k].val == c) {
-      if (c < 256)
-        snprintf(names[k], sizeof names[k], "-%c/--%s", c,
-                 long_options[k].name);
-      else
-        snprintf(names[k], sizeof names[k], "--%s", long_options[k].name);
-      return names[k];
-    }
-  return "?";
-}
-
 /* Records which option gave the speeds; two are refused. */
 static int set_speed_option(options *o, const char *name)
 {
@@ -520,7 +483,7 @@ static int parse_options(int argc, char **argv, options *o)
   while (status == 0
          && (c = getopt_long(argc, argv, short_options, long_options, NULL))
             != -1) {
-    const char *name = option_name(c);
+    const char *name = cli_option_name(long_options, c);
     switch (c) {
     case OPT_WALL:
       o->wall = 1;
@@ -663,10 +626,10 @@ static int parse_options(int argc, char **argv, options *o)
       o->done = 1;
       return 0;
     case ':':
-      report_bad_option(argc, argv, 1);
+      cli_report_bad_option(argc, argv, 1, short_options);
       return CLI_EXIT_USAGE;
     default:
-      report_bad_option(argc, argv, 0);
+      cli_report_bad_option(argc, argv, 0, short_options);
       return CLI_EXIT_USAGE;
     }
   }
@@ -721,7 +684,7 @@ static int parse_options(int argc, char **argv, options *o)
         if (files[i] != NULL && files[j] != NULL
             && strcmp(files[i], files[j]) == 0) {
           cli_error("%s and %s name the same file '%s'",
-                    option_name(opts[i]), option_name(opts[j]), files[i]);
+                    cli_option_name(long_options, opts[i]), cli_option_name(long_options, opts[j]), files[i]);
           return CLI_EXIT_USAGE;
         }
   }
@@ -1318,7 +1281,7 @@ static int write_csv(const char *path, const theory *th, const result *res,
   cli_atomic out;
   size_t k;
   int f, adhesive = th->pair.w > 0;
-  int status = cli_atomic_open(&out, option_name(OPT_CSV), path);
+  int status = cli_atomic_open(&out, cli_option_name(long_options, OPT_CSV), path);
   if (status)
     return status;
   fprintf(out.fp, "%s\n", CSV_COLUMNS);
@@ -1530,14 +1493,14 @@ static int write_plot(const char *path, const char *gnuplot, const options *o,
   if ((size_t)snprintf(dir, sizeof dir, "%s/adem-collide.XXXXXX", tmpdir)
           >= sizeof dir || mkdtemp(dir) == NULL) {
     cli_error("%s: cannot create a temporary directory in '%s' for gnuplot",
-              option_name(OPT_PLOT), tmpdir);
+              cli_option_name(long_options, OPT_PLOT), tmpdir);
     return CLI_EXIT_FAILURE;
   }
   snprintf(script_path, sizeof script_path, "%s/plot.gp", dir);
   snprintf(data_path, sizeof data_path, "%s/data.txt", dir);
   snprintf(curve_path, sizeof curve_path, "%s/curve.txt", dir);
 
-  if ((status = cli_atomic_open(&out, option_name(OPT_PLOT), path)) != 0) {
+  if ((status = cli_atomic_open(&out, cli_option_name(long_options, OPT_PLOT), path)) != 0) {
     rmdir(dir);
     return status;
   }
@@ -1552,7 +1515,7 @@ static int write_plot(const char *path, const char *gnuplot, const options *o,
   status = 0;
   if (!ok) {
     cli_error("%s: cannot write gnuplot's input in '%s'",
-              option_name(OPT_PLOT), dir);
+              cli_option_name(long_options, OPT_PLOT), dir);
     status = CLI_EXIT_FAILURE;
   } else {
     argv[0] = "gnuplot";
@@ -1561,11 +1524,11 @@ static int write_plot(const char *path, const char *gnuplot, const options *o,
     rc = cli_run_program(gnuplot, argv);
     if (rc != 0) {
       cli_error("%s: gnuplot ('%s') failed (exit status %d); '%s' not "
-                "written", option_name(OPT_PLOT), gnuplot, rc, path);
+                "written", cli_option_name(long_options, OPT_PLOT), gnuplot, rc, path);
       status = CLI_EXIT_FAILURE;
     } else if (stat(out.tmp, &st) != 0 || st.st_size == 0) {
       cli_error("%s: gnuplot wrote no image; '%s' not written",
-                option_name(OPT_PLOT), path);
+                cli_option_name(long_options, OPT_PLOT), path);
       status = CLI_EXIT_FAILURE;
     }
   }
@@ -1606,10 +1569,10 @@ int main(int argc, char **argv)
     return status;
 
   /* Before any work: can every output be created, is gnuplot there? */
-  if ((o.csv && (status = cli_check_writable(option_name(OPT_CSV), o.csv)))
+  if ((o.csv && (status = cli_check_writable(cli_option_name(long_options, OPT_CSV), o.csv)))
       || (o.plot
-          && (status = cli_check_writable(option_name(OPT_PLOT), o.plot)))
-      || (o.history && (status = cli_check_writable(option_name(OPT_HISTORY),
+          && (status = cli_check_writable(cli_option_name(long_options, OPT_PLOT), o.plot)))
+      || (o.history && (status = cli_check_writable(cli_option_name(long_options, OPT_HISTORY),
                                                     o.history)))) {
     free(plans);
     return status;
@@ -1617,7 +1580,7 @@ int main(int argc, char **argv)
   if (o.plot && !cli_find_program("gnuplot", gnuplot, sizeof gnuplot)) {
     cli_error("%s: gnuplot is not on PATH, so '%s' cannot be drawn; install "
               "it (Debian: apt-get install gnuplot-nox) or drop --plot",
-              option_name(OPT_PLOT), o.plot);
+              cli_option_name(long_options, OPT_PLOT), o.plot);
     free(plans);
     return CLI_EXIT_FAILURE;
   }
@@ -1630,7 +1593,7 @@ int main(int argc, char **argv)
   }
   hist.fp = NULL;
   if (o.history
-      && (status = cli_atomic_open(&hist, option_name(OPT_HISTORY),
+      && (status = cli_atomic_open(&hist, cli_option_name(long_options, OPT_HISTORY),
                                    o.history)) != 0)
     goto done;
   if (hist.fp != NULL)

@@ -622,6 +622,10 @@ static int write_checkpoint(const run_config *cfg, const adem_deposit *dep,
              h5out_attr_double(file, "time", adem_world_time(w)) ||
              h5out_bytes(file, "state", state, size, "adem_deposit_save() buffer: "
                          "the complete state, byte for byte") ||
+             /* the text again as a dataset, which HDF5 checksums (an
+                attribute it does not): a changed digit is then refused */
+             h5out_bytes(file, "configuration_text", text, strlen(text),
+                         "the configuration attribute, checksummed") ||
              h5out_u64s(file, "snapshot_step", step, snaps->count, 1, NULL) ||
              h5out_doubles(file, "snapshot_time", times, snaps->count, 1, "s", NULL) ||
              h5out_u64s(file, "snapshot_count", count, snaps->count, 1, NULL) ||
@@ -672,9 +676,9 @@ static int read_checkpoint(const char *path, checkpoint *c)
 {
   h5in_file f;
   char *creator = NULL;
-  unsigned long long *state = NULL, *step = NULL, *count = NULL;
+  unsigned long long *state = NULL, *step = NULL, *count = NULL, *text = NULL;
   double *times = NULL, *x = NULL;
-  size_t rows, n_snap = 0, n_x = 0, k, at = 0;
+  size_t rows, n_snap = 0, n_x = 0, n_text = 0, k, at = 0;
   int ok;
   memset(c, 0, sizeof *c);
   if (h5in_open(&f, path) != 0) {
@@ -687,12 +691,27 @@ static int read_checkpoint(const char *path, checkpoint *c)
              "adem-deposit checkpoint", path, creator);
     ok = 0;
   }
-  ok = ok && h5in_attr_text(&f, "/", "configuration", &c->configuration) == 0 &&
+  ok = ok && h5in_u64s(&f, "/configuration_text", NULL, &n_text, &text) == 0 &&
        h5in_u64s(&f, "/state", NULL, &c->size, &state) == 0 &&
        h5in_u64s(&f, "/snapshot_step", NULL, &n_snap, &step) == 0 &&
        h5in_u64s(&f, "/snapshot_count", &n_snap, &rows, &count) == 0 &&
        h5in_doubles(&f, "/snapshot_time", 1, &n_snap, &rows, &times) == 0 &&
        h5in_doubles(&f, "/snapshot_position", 3, NULL, &n_x, &x) == 0;
+  if (ok) {
+    c->configuration = malloc(n_text + 1);
+    ok = c->configuration != NULL;
+    for (k = 0; ok && k < n_text; k++) {
+      if (text[k] == 0 || text[k] > 255) {
+        snprintf(f.error, sizeof f.error, "'%s': dataset /configuration_text holds "
+                 "%llu at %lu, not a character of text", path, text[k],
+                 (unsigned long)k);
+        ok = 0;
+      }
+      c->configuration[k] = (char)text[k];
+    }
+    if (ok)
+      c->configuration[n_text] = '\0';
+  }
   if (ok) {
     c->state = malloc(c->size + 1);
     c->snaps.items = malloc((n_snap + 1) * sizeof *c->snaps.items);
@@ -732,6 +751,7 @@ static int read_checkpoint(const char *path, checkpoint *c)
   h5in_close(&f);
   free(creator);
   free(state);
+  free(text);
   free(step);
   free(count);
   free(times);
@@ -855,10 +875,16 @@ static int parse_options(int argc, char **argv, run_config *cfg, options *o,
         (status = read_checkpoint(o->resume, ckpt)) != 0)
       return status;
     saved = config_default();
-    if ((status = config_read_buffer(&saved, o->resume, ckpt->configuration,
-                                     strlen(ckpt->configuration))) != 0 ||
-        (status = config_resolve(&saved)) != 0)
-      return status;
+    if (config_read_buffer(&saved, o->resume, ckpt->configuration,
+                           strlen(ckpt->configuration)) != 0 ||
+        config_resolve(&saved) != 0) {
+      /* What was valid when it was written is not now: not the user's
+         command line at fault, but the file (or another adem's keys). */
+      cli_error("--resume '%s': the configuration stored in the checkpoint is "
+                "refused (above): the file is damaged or from another adem",
+                o->resume);
+      return CLI_EXIT_FAILURE;
+    }
     *cfg = saved;
   } else if (config_file && (status = config_read_file(cfg, config_file)) != 0) {
     return status;

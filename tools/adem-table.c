@@ -249,48 +249,6 @@ static int parse_file_name(const char *opt, const char *text,
   return 0;
 }
 
-/* The option that getopt_long() could not accept, for its message. */
-static void report_bad_option(int argc, char **argv, int missing_argument)
-{
-  const char *given = (optind > 0 && optind <= argc) ? argv[optind - 1] : "?";
-  if (missing_argument) {
-    cli_error("option '%s' requires an argument (see '%s --help')", given,
-              cli_program());
-  } else if (optopt >= 256 || (optopt != 0 && optopt != ':' &&
-                                strchr(short_options, optopt))) {
-    /* A known option that takes no argument, given one: "--wall=1". */
-    cli_error("option '%s' does not take an argument (see '%s --help')",
-              given, cli_program());
-  } else if (optopt != 0) {
-    cli_error("unknown option '-%c' (see '%s --help')", optopt,
-              cli_program());
-  } else {
-    cli_error("unknown or ambiguous option '%s' (see '%s --help')", given,
-              cli_program());
-  }
-}
-
-/*
- * The name of option c in messages: "--radius", or "-n/--knots" for one
- * with a short form.  Each option's name has its own storage, so the
- * pointer stays valid.
- */
-static const char *option_name(int c)
-{
-  static char names[sizeof long_options / sizeof long_options[0]][24];
-  size_t k;
-  for (k = 0; long_options[k].name != NULL; k++)
-    if (long_options[k].val == c) {
-      if (c < 256)
-        snprintf(names[k], sizeof names[k], "-%c/--%s", c,
-                 long_options[k].name);
-      else
-        snprintf(names[k], sizeof names[k], "--%s", long_options[k].name);
-      return names[k];
-    }
-  return "?";
-}
-
 static int parse_options(int argc, char **argv, options *o)
 {
   adem_model model = adem_model_default();
@@ -309,7 +267,7 @@ static int parse_options(int argc, char **argv, options *o)
   while (status == 0
          && (c = getopt_long(argc, argv, short_options, long_options, NULL))
             != -1) {
-    const char *name = option_name(c);
+    const char *name = cli_option_name(long_options, c);
     switch (c) {
     case 'n':
       status = parse_size_in(name, optarg, 16, 10000000, "the number of "
@@ -405,10 +363,10 @@ static int parse_options(int argc, char **argv, options *o)
       o->done = 1;
       return 0;
     case ':':
-      report_bad_option(argc, argv, 1);
+      cli_report_bad_option(argc, argv, 1, short_options);
       return CLI_EXIT_USAGE;
     default:
-      report_bad_option(argc, argv, 0);
+      cli_report_bad_option(argc, argv, 0, short_options);
       return CLI_EXIT_USAGE;
     }
   }
@@ -454,7 +412,7 @@ static int parse_options(int argc, char **argv, options *o)
         if (files[i] != NULL && files[j] != NULL
             && strcmp(files[i], files[j]) == 0) {
           cli_error("%s and %s name the same file '%s'",
-                    option_name(opts[i]), option_name(opts[j]), files[i]);
+                    cli_option_name(long_options, opts[i]), cli_option_name(long_options, opts[j]), files[i]);
           return CLI_EXIT_USAGE;
         }
   }
@@ -632,7 +590,7 @@ static int write_hdf5(const char *path, const adem_jkr_table *table)
              || h5out_attr_text(file, "adem_version", adem_version())
              || h5out_attr_text(file, "creator", "adem-table");
   /* Reports any failure, HDF5's or the disk's. */
-  return h5out_commit(file, failed, option_name('o'), path);
+  return h5out_commit(file, failed, cli_option_name(long_options, 'o'), path);
 }
 
 static int write_csv(const char *path, const adem_jkr_table *table)
@@ -641,7 +599,7 @@ static int write_csv(const char *path, const adem_jkr_table *table)
   const double *d, *F_hat, *x;
   cli_atomic out;
   size_t k;
-  int status = cli_atomic_open(&out, option_name(OPT_CSV), path);
+  int status = cli_atomic_open(&out, cli_option_name(long_options, OPT_CSV), path);
   if (status)
     return status;
   adem_jkr_table_knots(table, &d, &F_hat, &x);
@@ -685,7 +643,7 @@ static int curve_upper_end(const options *o, const adem_pair *pair,
       snprintf(rule, sizeof rule, "the upper end (m) must lie in (-delta_C, "
                "1e6 delta_C] = (%.6g, %.6g] for this pair", -pair->delta_c,
                CURVE_MAX_D * pair->delta_c);
-      return cli_range_error(option_name(OPT_DELTA_MAX_M),
+      return cli_range_error(cli_option_name(long_options, OPT_DELTA_MAX_M),
                              o->delta_max_m_text, rule);
     }
     *d_top = d;
@@ -776,7 +734,7 @@ static int write_curve(const options *o, const adem_pair *pair, double d_top,
     print_curve_rows(stdout, o, pair, d_top, 0);
     return 0;
   }
-  if ((status = cli_atomic_open(&out, option_name(OPT_CURVE_CSV),
+  if ((status = cli_atomic_open(&out, cli_option_name(long_options, OPT_CURVE_CSV),
                                 o->curve_csv)) != 0)
     return status;
   print_curve_rows(out.fp, o, pair, d_top, 1);
@@ -818,10 +776,10 @@ int main(int argc, char **argv)
       return status;
   }
   /* Before any work: can every output be created? */
-  if ((o.output && (status = cli_check_writable(option_name('o'), o.output)))
-      || (o.csv && (status = cli_check_writable(option_name(OPT_CSV), o.csv)))
+  if ((o.output && (status = cli_check_writable(cli_option_name(long_options, 'o'), o.output)))
+      || (o.csv && (status = cli_check_writable(cli_option_name(long_options, OPT_CSV), o.csv)))
       || (o.curve_csv
-          && (status = cli_check_writable(option_name(OPT_CURVE_CSV),
+          && (status = cli_check_writable(cli_option_name(long_options, OPT_CURVE_CSV),
                                            o.curve_csv))))
     return status;
 

@@ -20,10 +20,12 @@
 #include <ctype.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <getopt.h>
 #include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -176,6 +178,45 @@ static char *directory_of(const char *path)
     dir[len] = '\0';
   }
   return dir;
+}
+
+void cli_report_bad_option(int argc, char **argv, int missing_argument,
+                           const char *short_options)
+{
+  const char *given = (optind > 0 && optind <= argc) ? argv[optind - 1] : "?";
+  if (missing_argument) {
+    cli_error("option '%s' requires an argument (see '%s --help')", given,
+              cli_program());
+  } else if (optopt >= 256 || (optopt != 0 && optopt != ':' &&
+                                strchr(short_options, optopt))) {
+    /* A known option that takes no argument, given one: "--wall=1".
+       (':' is in the string as getopt's own flag, never an option.) */
+    cli_error("option '%s' does not take an argument (see '%s --help')",
+              given, cli_program());
+  } else if (optopt != 0) {
+    cli_error("unknown option '-%c' (see '%s --help')", optopt,
+              cli_program());
+  } else {
+    cli_error("unknown or ambiguous option '%s' (see '%s --help')", given,
+              cli_program());
+  }
+}
+
+const char *cli_option_name(const struct option *options, int c)
+{
+  static char names[CLI_MAX_OPTIONS][40];
+  size_t k;
+  for (k = 0; options[k].name != NULL; k++)
+    if (options[k].val == c) {
+      if (k >= CLI_MAX_OPTIONS)
+        return options[k].name;   /* without its dashes: rare enough */
+      if (c < 256)
+        snprintf(names[k], sizeof names[k], "-%c/--%s", c, options[k].name);
+      else
+        snprintf(names[k], sizeof names[k], "--%s", options[k].name);
+      return names[k];
+    }
+  return "?";
 }
 
 static void release(cli_atomic *out)

@@ -95,6 +95,30 @@ int cli_range_error(const char *opt, const char *text, const char *allowed);
 /* Output files                                                        */
 /* ------------------------------------------------------------------ */
 
+struct option;
+
+/*
+ * For a getopt_long() loop that got ':' (missing_argument = 1) or '?'
+ * back: prints what was wrong with the option it could not accept --
+ * "option '--radius' requires an argument", "option '--wall=1' does not
+ * take an argument", "unknown option '-x'", "unknown or ambiguous option
+ * '--rad'" -- each with "(see '<tool> --help')".  short_options is the
+ * string given to getopt_long() (an option letter in it that getopt
+ * refused took no argument).
+ */
+void cli_report_bad_option(int argc, char **argv, int missing_argument,
+                           const char *short_options);
+
+/*
+ * The name of the option whose val is c in options (ended by a zero
+ * entry), for messages: "--radius", or "-n/--knots" for one with a short
+ * form; "?" if there is none.  The text stays valid until the program
+ * ends (at most CLI_MAX_OPTIONS options are named; later ones get their
+ * long name alone, without the short form).
+ */
+#define CLI_MAX_OPTIONS 64
+const char *cli_option_name(const struct option *options, int c);
+
 /*
  * One output file being written atomically.  Fill it with
  * cli_atomic_open(), write to fp, then end with exactly one of
