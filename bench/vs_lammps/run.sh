@@ -23,6 +23,8 @@
 #   LAMMPS_DIR      reuse the LAMMPS run in this directory instead of running
 #                   it again (it must hold screen.txt and time.txt)
 #   SKIP_LAMMPS=1, SKIP_ADEM=1   run only one side
+#   THREADS2=0      skip adem's second run on 2 OpenMP threads (default: run
+#                   it, and print the speed-up; it needs both cores free)
 #
 # Particle-steps count the released (moving) particles only: particle k
 # (k = 0 .. N-1) is present for N K - k K of the N K steps, so the run has
@@ -159,8 +161,23 @@ if [ "${SKIP_ADEM:-0}" != 1 ]; then
     else
       echo "run.sh: adem-deposit failed; see $adem_dir/screen.txt" >&2
     fi
+    if [ "${THREADS2:-1}" != 0 ] && [ -n "$adem_wall" ]; then
+      adem2_dir=$OUT/adem-2threads
+      mkdir -p "$adem2_dir"
+      args2=("${adem_args[@]/#threads=1/threads=2}")
+      adem2_cmd="cd $adem2_dir && OMP_NUM_THREADS=2 /usr/bin/time -v -o time.txt $adem_bin --json -q ${args2[*]} > summary.json"
+      echo "run.sh: adem, 2 threads: $adem2_cmd" >&2
+      if (cd "$adem2_dir" && OMP_NUM_THREADS=2 /usr/bin/time -v -o time.txt \
+            "$adem_bin" --json -q "${args2[@]}" > summary.json 2> screen.txt); then
+        adem2_wall=$(elapsed_s "$(time_field "$adem2_dir/time.txt" 'Elapsed (wall clock) time (h:mm:ss or m:ss)')")
+        adem2_cpu=$(time_field "$adem2_dir/time.txt" 'Percent of CPU this job got')
+      else
+        echo "run.sh: adem-deposit on 2 threads failed; see $adem2_dir/screen.txt" >&2
+      fi
+    fi
   fi
 fi
+adem2_wall=${adem2_wall:-}; adem2_cpu=${adem2_cpu:-}; adem2_cmd=${adem2_cmd:-}
 
 # ------------------------------------------------------------------ report
 rate() { [ -n "$1" ] && awk -v p="$psteps" -v t="$1" 'BEGIN { printf "%.3g", p / t }' || echo "-"; }
@@ -177,6 +194,11 @@ echo "(wall: the whole process, /usr/bin/time; loop: the code's own timing of it
 echo " particle-steps/s over the wall time; CPU below ~95% means the machine was busy and the time is inflated)"
 echo "particle-steps/s over the loop time alone: LAMMPS $(rate "$lmp_loop"), adem $(rate "$adem_loop")"
 [ -n "$adem_note" ] && echo "NOTE: $adem_note"
+if [ -n "$adem2_wall" ]; then
+  awk -v a="$adem_wall" -v b="$adem2_wall" -v c="$adem2_cpu" -v r="$(rate "$adem2_wall")" 'BEGIN {
+    printf "adem on 2 OpenMP threads: %.2f s wall, %s particle-steps/s, CPU %s: speed-up %.2fx over 1 thread\n",
+           b, r, c, a / b }'
+fi
 if [ -n "$lmp_wall" ] && [ -n "$adem_wall" ]; then
   awk -v a="$adem_wall" -v l="$lmp_wall" 'BEGIN {
     printf "ratio: adem wall / LAMMPS wall = %.3f  (adem is %.2fx %s)\n",
@@ -189,4 +211,5 @@ fi
 echo "commands:"
 [ -n "$lmp_cmd" ] && echo "  $lmp_cmd"
 [ -n "$adem_cmd" ] && echo "  $adem_cmd"
+[ -n "$adem2_cmd" ] && echo "  $adem2_cmd"
 echo "outputs in $OUT"
