@@ -254,7 +254,7 @@ ADEM_FLATTEN static void eval_pairs(adem_world *w, double dt, events *total)
 }
 
 /* Step 5: per particle, sum its slots in order, add wall and gravity. */
-static void gather(adem_world *w, double dt, events *total)
+ADEM_FLATTEN static void gather(adem_world *w, double dt, events *total)
 {
   size_t made = 0, broken = 0, slips = 0;
   long p, n = (long)w->n;
