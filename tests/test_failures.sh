@@ -29,8 +29,8 @@
 # 3. The output's directory lost during the run: the result cannot be
 #    written, the final state goes to the checkpoint, and --resume with
 #    another output writes the identical result without stepping again.
-# 4. Out of memory (ulimit -v) for a large N: refused at once with the
-#    size it needed, exit 1.
+# 4. Out of memory (ulimit -v; under AddressSanitizer its allocator's
+#    limit) for a large N: refused at once with the size it needed, exit 1.
 #
 # Ends with "N passed, M failed"; exits nonzero on any failure.
 set -euo pipefail
@@ -224,8 +224,15 @@ fi
 
 # --- out of memory ------------------------------------------------------------
 set +e
-(ulimit -v 400000; exec "$tool" N=3000000 L=2e-3 threads=1 -q -o big.h5) \
-  > oom.out 2> oom.err
+if ldd "$tool" 2>/dev/null | grep -q libasan; then
+  # AddressSanitizer maps terabytes of shadow memory and cannot start under
+  # ulimit -v; its allocator's own limit plays the part instead.
+  ASAN_OPTIONS="$ASAN_OPTIONS:allocator_may_return_null=1:max_allocation_size_mb=400" \
+    "$tool" N=3000000 L=2e-3 threads=1 -q -o big.h5 > oom.out 2> oom.err
+else
+  (ulimit -v 400000; exec "$tool" N=3000000 L=2e-3 threads=1 -q -o big.h5) \
+    > oom.out 2> oom.err
+fi
 rc=$?
 set -e
 cp oom.err "$work/err"
