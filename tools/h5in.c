@@ -597,20 +597,53 @@ int h5in_u64s(h5in_file *f, const char *name, const size_t *expect_rows,
 int h5in_run_isolated(const char *path, int (*work)(void *arg), void *arg)
 {
   pid_t child, got;
-  int wstatus;
+  int wstatus, fds[2], piped;
 
   /* Nothing buffered may be written twice, once by each process. */
   fflush(stdout);
   fflush(stderr);
+  /* The child's messages come back through a pipe and are written here,
+     on this process's stderr: whoever reads this process's messages
+     (a terminal, or a program that has replaced stderr, as the fuzz
+     targets do) sees them.  Without a pipe the child writes directly. */
+  piped = pipe(fds) == 0;
   child = fork();
-  if (child < 0)
+  if (child < 0) {
+    if (piped) {
+      close(fds[0]);
+      close(fds[1]);
+    }
     return 0;
+  }
   if (child == 0) {
-    int status = work(arg);
+    int status;
+    if (piped) {
+      FILE *back;
+      close(fds[0]);
+      back = fdopen(fds[1], "w");
+      if (back != NULL)
+        stderr = back;   /* glibc lets stderr be assigned */
+    }
+    status = work(arg);
     fflush(stderr);
     /* _exit(): the parent's atexit handlers (HDF5 registers one) are
        not the child's to run. */
     _exit(status == 0 ? 0 : 1);
+  }
+  if (piped) {
+    char chunk[4096];
+    ssize_t n;
+    close(fds[1]);
+    /* Until the child's end closes (it exits, or dies). */
+    while ((n = read(fds[0], chunk, sizeof chunk)) != 0) {
+      if (n < 0) {
+        if (errno == EINTR)
+          continue;
+        break;
+      }
+      fwrite(chunk, 1, (size_t)n, stderr);
+    }
+    close(fds[0]);
   }
   do
     got = waitpid(child, &wstatus, 0);
