@@ -40,31 +40,21 @@ expect() {
   fi
 }
 
-# stderr_has NAME TEXT...: the last run's stderr contains each TEXT.
-stderr_has() {
-  local name=$1 text
-  shift
+# output_has STREAM NAME TEXT...: the last run's STREAM (err or out)
+# contains each TEXT.
+output_has() {
+  local stream=$1 name=$2 text
+  shift 2
   for text in "$@"; do
-    if grep -qF -- "$text" "$work/err"; then
-      pass "$name: stderr names \"$text\""
+    if grep -qF -- "$text" "$work/$stream"; then
+      pass "$name: std$stream has \"$text\""
     else
-      fail "$name: stderr lacks \"$text\": $(head -c 400 "$work/err")"
+      fail "$name: std$stream lacks \"$text\": $(head -c 400 "$work/$stream")"
     fi
   done
 }
-
-# stdout_has NAME TEXT...: the last run's stdout contains each TEXT.
-stdout_has() {
-  local name=$1 text
-  shift
-  for text in "$@"; do
-    if grep -qF -- "$text" "$work/out"; then
-      pass "$name: stdout has \"$text\""
-    else
-      fail "$name: stdout lacks \"$text\""
-    fi
-  done
-}
+stderr_has() { output_has err "$@"; }
+stdout_has() { output_has out "$@"; }
 
 # only_files NAME DIR FILE...: DIR holds exactly these files (no temporaries).
 only_files() {

@@ -137,6 +137,30 @@ case "$SUBSTRATE" in
 esac
 
 adem_wall=""; adem_loop=""; adem_rss=""; adem_cpu=""; adem_cmd=""; adem_note=""
+adem2_wall=""; adem2_cpu=""; adem2_cmd=""
+
+# run_adem DIR THREADS: one adem run on THREADS OpenMP threads in DIR
+# (time.txt, summary.json, screen.txt there); sets run_cmd, and run_wall,
+# run_rss, run_cpu, run_loop (empty if it failed).
+run_adem() {
+  local dir=$1 threads=$2 args
+  args=("${adem_args[@]/#threads=1/threads=$threads}")
+  mkdir -p "$dir"
+  run_cmd="cd $dir && OMP_NUM_THREADS=$threads /usr/bin/time -v -o time.txt $adem_bin --json -q ${args[*]} > summary.json"
+  echo "run.sh: adem, $threads thread(s): $run_cmd" >&2
+  run_wall=""; run_rss=""; run_cpu=""; run_loop=""
+  if (cd "$dir" && OMP_NUM_THREADS=$threads /usr/bin/time -v -o time.txt \
+        "$adem_bin" --json -q "${args[@]}" > summary.json 2> screen.txt); then
+    run_wall=$(elapsed_s "$(time_field "$dir/time.txt" 'Elapsed (wall clock) time (h:mm:ss or m:ss)')")
+    run_rss=$(time_field "$dir/time.txt" 'Maximum resident set size (kbytes)')
+    run_cpu=$(time_field "$dir/time.txt" 'Percent of CPU this job got')
+    # adem's own timing of its run, as LAMMPS's "Loop time"
+    run_loop=$(sed -n 's/^ *"wall_time": *\([0-9.eE+-]*\).*/\1/p' "$dir/summary.json" | head -n 1)
+  else
+    echo "run.sh: adem-deposit on $threads thread(s) failed; see $dir/screen.txt" >&2
+  fi
+}
+
 if [ "${SKIP_ADEM:-0}" != 1 ]; then
   if [ ! -x "$adem_bin" ]; then
     echo "run.sh: $adem_bin does not exist (build adem-deposit first); skipping adem" >&2
@@ -147,37 +171,14 @@ if [ "${SKIP_ADEM:-0}" != 1 ]; then
       adem_note="adem has no fixed-sphere substrate: it ran on its adhesive JKR wall, LAMMPS on SUBSTRATE=$SUBSTRATE"
       echo "run.sh: WARNING: $adem_note" >&2
     fi
-    adem_dir=$OUT/adem
-    mkdir -p "$adem_dir"
-    adem_cmd="cd $adem_dir && OMP_NUM_THREADS=1 /usr/bin/time -v -o time.txt $adem_bin --json -q ${adem_args[*]} > summary.json"
-    echo "run.sh: adem: $adem_cmd" >&2
-    if (cd "$adem_dir" && OMP_NUM_THREADS=1 /usr/bin/time -v -o time.txt \
-          "$adem_bin" --json -q "${adem_args[@]}" > summary.json 2> screen.txt); then
-      adem_wall=$(elapsed_s "$(time_field "$adem_dir/time.txt" 'Elapsed (wall clock) time (h:mm:ss or m:ss)')")
-      adem_rss=$(time_field "$adem_dir/time.txt" 'Maximum resident set size (kbytes)')
-      adem_cpu=$(time_field "$adem_dir/time.txt" 'Percent of CPU this job got')
-      # adem's own timing of its run, as LAMMPS's "Loop time"
-      adem_loop=$(sed -n 's/^ *"wall_time": *\([0-9.eE+-]*\).*/\1/p' "$adem_dir/summary.json" | head -n 1)
-    else
-      echo "run.sh: adem-deposit failed; see $adem_dir/screen.txt" >&2
-    fi
+    run_adem "$OUT/adem" 1
+    adem_cmd=$run_cmd; adem_wall=$run_wall; adem_rss=$run_rss; adem_cpu=$run_cpu; adem_loop=$run_loop
     if [ "${THREADS2:-1}" != 0 ] && [ -n "$adem_wall" ]; then
-      adem2_dir=$OUT/adem-2threads
-      mkdir -p "$adem2_dir"
-      args2=("${adem_args[@]/#threads=1/threads=2}")
-      adem2_cmd="cd $adem2_dir && OMP_NUM_THREADS=2 /usr/bin/time -v -o time.txt $adem_bin --json -q ${args2[*]} > summary.json"
-      echo "run.sh: adem, 2 threads: $adem2_cmd" >&2
-      if (cd "$adem2_dir" && OMP_NUM_THREADS=2 /usr/bin/time -v -o time.txt \
-            "$adem_bin" --json -q "${args2[@]}" > summary.json 2> screen.txt); then
-        adem2_wall=$(elapsed_s "$(time_field "$adem2_dir/time.txt" 'Elapsed (wall clock) time (h:mm:ss or m:ss)')")
-        adem2_cpu=$(time_field "$adem2_dir/time.txt" 'Percent of CPU this job got')
-      else
-        echo "run.sh: adem-deposit on 2 threads failed; see $adem2_dir/screen.txt" >&2
-      fi
+      run_adem "$OUT/adem-2threads" 2
+      adem2_cmd=$run_cmd; adem2_wall=$run_wall; adem2_cpu=$run_cpu
     fi
   fi
 fi
-adem2_wall=${adem2_wall:-}; adem2_cpu=${adem2_cpu:-}; adem2_cmd=${adem2_cmd:-}
 
 # ------------------------------------------------------------------ report
 rate() { [ -n "$1" ] && awk -v p="$psteps" -v t="$1" 'BEGIN { printf "%.3g", p / t }' || echo "-"; }
