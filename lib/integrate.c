@@ -12,6 +12,10 @@
  *              adds its wall contact and gravity            (parallel over particles)
  *   6. kick    v += F dt/(2m),  Omega += T dt/(2I)
  *
+ * Steps 1 and 2 run as one pass over the particles, and so do 5 and 6
+ * (each particle is kicked as soon as its force is summed): the same
+ * arithmetic in the same order, with two fewer trips through memory.
+ *
  * Steps 4 and 5 are what makes the result independent of the number of
  * threads: in 4 every slot writes only itself; in 5 every particle writes
  * only itself and adds its contributions in a fixed order.  Event counts
@@ -253,11 +257,19 @@ ADEM_FLATTEN static void eval_pairs(adem_world *w, double dt, events *total)
   total->slips += slips;
 }
 
-/* Step 5: per particle, sum its slots in order, add wall and gravity. */
-ADEM_FLATTEN static void gather(adem_world *w, double dt, events *total)
+/*
+ * Step 5: per particle, sum its slots in order, add wall and gravity; then,
+ * if kick is set, give the particle the second half kick (step 6) at once,
+ * while its force is at hand, instead of in a separate pass: nothing else
+ * in this pass reads the particle's velocity after its own wall contact.
+ */
+ADEM_FLATTEN static void gather(adem_world *w, double dt, int kick,
+                                double half_dt, events *total)
 {
   size_t made = 0, broken = 0, slips = 0;
   long p, n = (long)w->n;
+  const world_slot *slots = w->slots;
+  const size_t *csr_start = w->csr_start, *csr_entry = w->csr_entry;
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
     reduction(+ : made, broken, slips) if (n >= MIN_PARALLEL_ITEMS)
@@ -267,18 +279,18 @@ ADEM_FLATTEN static void gather(adem_world *w, double dt, events *total)
     size_t e;
     int c;
     /* [doc:gather-sum] */
-    for (e = w->csr_start[p]; e < w->csr_start[p + 1]; e++) {
-      const world_slot *s = &w->slots[w->csr_entry[e] >> 1];
-      if ((w->csr_entry[e] & 1) == 0) {   /* p is i */
-        for (c = 0; c < 3; c++) {
-          F[c] += s->F_i[c];
-          T[c] += s->T_i[c];
-        }
-      } else {                            /* p is j: Newton's third law */
-        for (c = 0; c < 3; c++) {
-          F[c] -= s->F_i[c];
-          T[c] += s->T_j[c];
-        }
+    for (e = csr_start[p]; e < csr_start[p + 1]; e++) {
+      const world_slot *s = &slots[csr_entry[e] >> 1];
+      /* role 0: p is i; role 1: p is j, and Newton's third law gives it
+         -F_i.  Written without a branch: which role comes next is as
+         good as random, and a mispredicted branch costs more than the
+         multiplication by +-1, which is exact. */
+      size_t role = csr_entry[e] & 1;
+      const double sign = role ? -1.0 : 1.0;
+      const double *T_p = role ? s->T_j : s->T_i;
+      for (c = 0; c < 3; c++) {
+        F[c] += sign * s->F_i[c];
+        T[c] += T_p[c];
       }
     }
     /* [/doc:gather-sum] */
@@ -312,13 +324,23 @@ ADEM_FLATTEN static void gather(adem_world *w, double dt, events *total)
       w->force[c][p] = F[c];
       w->torque[c][p] = T[c];
     }
+    if (kick)
+      for (c = 0; c < 3; c++) {
+        w->v[c][p] += F[c] * w->inv_m[p] * half_dt;
+        w->omega[c][p] += T[c] * w->inv_I[p] * half_dt;
+      }
   }
   total->made += made;
   total->broken += broken;
   total->slips += slips;
 }
 
-static adem_status compute_forces(adem_world *w, double dt, adem_error *err)
+/*
+ * Steps 3-5 (and 6 if kick is set: see gather()).  dt = 0 evaluates the
+ * forces of the current state without advancing any history.
+ */
+static adem_status compute_forces(adem_world *w, double dt, int kick,
+                                  adem_error *err)
 {
   events ev = { 0, 0, 0 };
   adem_status status;
@@ -339,7 +361,7 @@ static adem_status compute_forces(adem_world *w, double dt, adem_error *err)
     }
   }
   eval_pairs(w, dt, &ev);
-  gather(w, dt, &ev);
+  gather(w, dt, kick, 0.5 * dt, &ev);
   w->stats.made += ev.made;
   w->stats.broken += ev.broken;
   w->stats.slips += ev.slips;
@@ -351,40 +373,35 @@ static adem_status compute_forces(adem_world *w, double dt, adem_error *err)
 /* ---------------------------------------------------------------- */
 
 /* [doc:kick-drift] */
-static void kick(adem_world *w, double half_dt)
+/*
+ * Steps 1 and 2 in one pass over the particles: half a kick with the
+ * forces of the last evaluation, then the drift with the new velocity.
+ */
+static void kick_drift(adem_world *w, double half_dt, double dt)
 {
   long p, n = (long)w->n;
+  const double L_x = w->def.L_x, L_y = w->def.L_y;
+  double *restrict x = w->x[0], *restrict y = w->x[1], *restrict z = w->x[2];
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
     if (n >= MIN_PARALLEL_ITEMS)
 #endif
   for (p = 0; p < n; p++) {
+    double x_new, y_new;
     int c;
     for (c = 0; c < 3; c++) {
       w->v[c][p] += w->force[c][p] * w->inv_m[p] * half_dt;
       w->omega[c][p] += w->torque[c][p] * w->inv_I[p] * half_dt;
     }
-  }
-}
-
-static void drift(adem_world *w, double dt)
-{
-  long p, n = (long)w->n;
-  const double L_x = w->def.L_x, L_y = w->def.L_y;
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
-    if (n >= MIN_PARALLEL_ITEMS)
-#endif
-  for (p = 0; p < n; p++) {
-    double x = w->x[0][p] + w->v[0][p] * dt;
-    double y = w->x[1][p] + w->v[1][p] * dt;
+    x_new = x[p] + w->v[0][p] * dt;
+    y_new = y[p] + w->v[1][p] * dt;
     /* Wrap by at most one period: a particle never crosses a whole box in
        one step (the pair list would be stale long before). */
-    if (x < 0) x += L_x; else if (x >= L_x) x -= L_x;
-    if (y < 0) y += L_y; else if (y >= L_y) y -= L_y;
-    w->x[0][p] = x;
-    w->x[1][p] = y;
-    w->x[2][p] += w->v[2][p] * dt;
+    if (x_new < 0) x_new += L_x; else if (x_new >= L_x) x_new -= L_x;
+    if (y_new < 0) y_new += L_y; else if (y_new >= L_y) y_new -= L_y;
+    x[p] = x_new;
+    y[p] = y_new;
+    z[p] += w->v[2][p] * dt;
   }
 }
 /* [/doc:kick-drift] */
@@ -401,7 +418,7 @@ adem_status adem_integrate_run(adem_world *world, size_t n_steps, adem_error *er
      between runs only need the pair list rebuilt: the others' forces are
      still those of the last evaluation, and a new particle's is gravity. */
   if (!w->forces_valid) {
-    if ((status = compute_forces(w, 0.0, err)))
+    if ((status = compute_forces(w, 0.0, 0, err)))
       return status;
     w->forces_valid = 1;
   } else if (w->need_rebuild && (status = world_rebuild(w, err))) {
@@ -409,11 +426,9 @@ adem_status adem_integrate_run(adem_world *world, size_t n_steps, adem_error *er
   }
   /* [doc:step-loop] */
   for (step = 0; step < n_steps; step++) {
-    kick(w, 0.5 * dt);
-    drift(w, dt);
-    if ((status = compute_forces(w, dt, err)))
+    kick_drift(w, 0.5 * dt, dt);          /* steps 1, 2 */
+    if ((status = compute_forces(w, dt, 1, err)))   /* steps 3-6 */
       return status;
-    kick(w, 0.5 * dt);
     w->steps++;
     w->time = (double)w->steps * dt;
   }

@@ -20,7 +20,15 @@ adem_inc = include_directories('.')
 # let every exported function be interposed, which forbids inlining them
 # into each other and sends each call through the PLT; adem does not
 # support interposing its functions, so it tells the compiler so.
-adem_c_args = cc.get_supported_arguments('-fno-semantic-interposition')
+#
+# The library never reads errno after a math function, so it tells the
+# compiler not to set it: otherwise every sqrt() in the contact loop is a
+# test and a rarely taken call to libm, whose registers the loop must save
+# around it.  Measured (callgrind, settled Table S2 packing): 1160 -> 912
+# instructions per particle-step in the contact loop; the results are bit
+# for bit the same.
+adem_c_args = cc.get_supported_arguments('-fno-semantic-interposition',
+                                         '-fno-math-errno')
 
 libadem = library('adem', adem_sources,
   include_directories : adem_inc,
