@@ -11,25 +11,20 @@
 #include <string.h>
 
 #include "adem/contact.h"
+#include "internal.h"
 #include "vec3.h"
 
 /* [doc:geom-pair] */
-adem_status adem_contact_geom_pair(const double x_i[3], const double v_i[3],
-                                   const double omega_i[3], double r_i,
-                                   const double x_j[3], const double v_j[3],
-                                   const double omega_j[3], double r_j,
-                                   adem_contact_geom *geom)
+void contact_geom_separation(const double d[3], double dist,
+                             const double v_i[3], const double omega_i[3],
+                             double r_i, const double v_j[3],
+                             const double omega_j[3], double r_j,
+                             adem_contact_geom *geom)
 {
-  double dx[3], dist, inv_dist, spin[3];
+  double inv_dist = 1.0 / dist, spin[3];
   int c;
-  for (c = 0; c < 3; c++)
-    dx[c] = x_j[c] - x_i[c];
-  dist = vec3_norm(dx);
-  if (!(dist > 0))
-    return ADEM_EDOM;
-  inv_dist = 1.0 / dist;
   for (c = 0; c < 3; c++) {
-    geom->n[c] = dx[c] * inv_dist;
+    geom->n[c] = d[c] * inv_dist;
     spin[c] = r_i * omega_i[c] + r_j * omega_j[c];
     geom->omega_rel[c] = omega_i[c] - omega_j[c];
   }
@@ -40,6 +35,22 @@ adem_status adem_contact_geom_pair(const double x_i[3], const double v_i[3],
   vec3_cross(spin, geom->n, geom->v_rel);
   for (c = 0; c < 3; c++)
     geom->v_rel[c] += v_i[c] - v_j[c];
+}
+
+adem_status adem_contact_geom_pair(const double x_i[3], const double v_i[3],
+                                   const double omega_i[3], double r_i,
+                                   const double x_j[3], const double v_j[3],
+                                   const double omega_j[3], double r_j,
+                                   adem_contact_geom *geom)
+{
+  double dx[3], dist;
+  int c;
+  for (c = 0; c < 3; c++)
+    dx[c] = x_j[c] - x_i[c];
+  dist = vec3_norm(dx);
+  if (!(dist > 0))
+    return ADEM_EDOM;
+  contact_geom_separation(dx, dist, v_i, omega_i, r_i, v_j, omega_j, r_j, geom);
   return ADEM_OK;
 }
 /* [/doc:geom-pair] */

@@ -80,7 +80,7 @@ void adem_friction_slide(const adem_pair *pair, double mu_f,
   const double *n = geom->n;
   const double eta = normal->eta_n;            /* eta_t = eta_N */
   const double k_t = 8.0 * pair->G_eff * normal->a;
-  double v_s[3], F[3], F_len, old[3];
+  double v_s[3], F[3], F_len2, old[3];
   int c;
 
   /* [doc:slide-trial] */
@@ -98,7 +98,7 @@ void adem_friction_slide(const adem_pair *pair, double mu_f,
   /* Trial force, as if the contact sticks. */
   for (c = 0; c < 3; c++)
     F[c] = -k_t * delta_t[c] - eta * v_s[c];
-  F_len = vec3_norm(F);
+  F_len2 = vec3_dot(F, F);
   /* [/doc:slide-trial] */
 
   /* [doc:slide-cap] */
@@ -106,11 +106,12 @@ void adem_friction_slide(const adem_pair *pair, double mu_f,
   out->k_t = k_t;
   out->slipped = 0;
   out->E_slip = 0;
-  if (F_len > out->F_crit) {
+  /* |F| > F_crit, compared squared: the square root is needed only to cap */
+  if (F_len2 > out->F_crit * out->F_crit) {
     double trial[3];
     for (c = 0; c < 3; c++)
       trial[c] = delta_t[c];
-    vec3_scale(F, out->F_crit / F_len);
+    vec3_scale(F, out->F_crit / sqrt(F_len2));
     /* The spring that gives exactly the capped force: F = -k_t delta_t - eta v_s.
        The dashpot part of the force is therefore -eta v_s whether or not
        the contact slips; only the spring is cut. */

@@ -206,7 +206,7 @@ static double min_image(double d, double L)
 }
 
 /* Step 4: every pair slot.  dt = 0 evaluates without advancing histories. */
-ADEM_FLATTEN static void eval_pairs(adem_world *w, double dt, events *total)
+ADEM_HOT static void eval_pairs(adem_world *w, double dt, events *total)
 {
   size_t made = 0, broken = 0, slips = 0;
   long k, n_slots = (long)w->n_slots;
@@ -218,11 +218,12 @@ ADEM_FLATTEN static void eval_pairs(adem_world *w, double dt, events *total)
   for (k = 0; k < n_slots; k++) {
     world_slot *s = &w->slots[k];
     size_t i = s->i, j = s->j;
-    double d[3], dist2, reach, x_j[3], v_j[3], w_j[3], x_i[3], v_i[3], w_i[3];
+    double d[3], dist2, dist, reach, v_j[3], w_j[3], v_i[3], w_i[3];
     adem_contact_geom g;
     events ev = { 0, 0, 0 };
     int c;
 
+    /* d = x_j - x_i, to the image of j nearest to i */
     d[0] = min_image(w->x[0][j] - w->x[0][i], L_x);
     d[1] = min_image(w->x[1][j] - w->x[1][i], L_y);
     d[2] = w->x[2][j] - w->x[2][i];
@@ -237,16 +238,16 @@ ADEM_FLATTEN static void eval_pairs(adem_world *w, double dt, events *total)
       s->F_n = 0;
       continue;
     }
+    dist = sqrt(dist2);
+    if (!(dist > 0))
+      continue;   /* coincident centres: no normal; the instability check reports it */
     for (c = 0; c < 3; c++) {
-      x_i[c] = w->x[c][i];
       v_i[c] = w->v[c][i];
       w_i[c] = w->omega[c][i];
-      x_j[c] = x_i[c] + d[c];   /* the image of j nearest to i */
       v_j[c] = w->v[c][j];
       w_j[c] = w->omega[c][j];
     }
-    if (adem_contact_geom_pair(x_i, v_i, w_i, w->r[i], x_j, v_j, w_j, w->r[j], &g))
-      continue;   /* coincident centres: no normal; the instability check reports it */
+    contact_geom_separation(d, dist, v_i, w_i, w->r[i], v_j, w_j, w->r[j], &g);
     eval_slot(w, s, &g, dt, &ev);
     made += ev.made;
     broken += ev.broken;
@@ -263,7 +264,7 @@ ADEM_FLATTEN static void eval_pairs(adem_world *w, double dt, events *total)
  * while its force is at hand, instead of in a separate pass: nothing else
  * in this pass reads the particle's velocity after its own wall contact.
  */
-ADEM_FLATTEN static void gather(adem_world *w, double dt, int kick,
+ADEM_HOT static void gather(adem_world *w, double dt, int kick,
                                 double half_dt, events *total)
 {
   size_t made = 0, broken = 0, slips = 0;
@@ -377,7 +378,7 @@ static adem_status compute_forces(adem_world *w, double dt, int kick,
  * Steps 1 and 2 in one pass over the particles: half a kick with the
  * forces of the last evaluation, then the drift with the new velocity.
  */
-static void kick_drift(adem_world *w, double half_dt, double dt)
+ADEM_HOT static void kick_drift(adem_world *w, double half_dt, double dt)
 {
   long p, n = (long)w->n;
   const double L_x = w->def.L_x, L_y = w->def.L_y;

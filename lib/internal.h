@@ -4,6 +4,7 @@
 #ifndef ADEM_INTERNAL_H
 #define ADEM_INTERNAL_H
 
+#include "adem/contact.h"
 #include "adem/error.h"
 
 #if defined(__GNUC__)
@@ -28,6 +29,38 @@
 #else
 #define ADEM_FLATTEN
 #endif
+
+/*
+ * ADEM_HOT marks the loops of a time step (the contact loop and the
+ * passes over particles): ADEM_FLATTEN, and, with GCC on x86-64 Linux, two
+ * copies of the loop, one for the baseline x86-64 that Debian builds for
+ * and one for x86-64-v3 (AVX2 era: Haswell and later, Zen), picked when
+ * the library loads (GCC's target_clones).  The v3 copy spends fewer
+ * instructions shuffling registers (three-operand VEX forms): measured
+ * (callgrind, settled Table S2 packing) 901 -> 756 instructions per
+ * particle-step in the contact loop.  Both copies do the same arithmetic
+ * in the same order: the library is built with -ffp-contract=off (no fused
+ * multiply-adds, which round differently), so a result does not depend on
+ * which copy ran.
+ */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+    defined(__linux__) && __GNUC__ >= 11 && !defined(ADEM_NO_CLONES)
+#define ADEM_HOT ADEM_FLATTEN __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define ADEM_HOT ADEM_FLATTEN
+#endif
+
+/*
+ * contact.c: adem_contact_geom_pair() from the separation d = x_j - x_i
+ * (x_j the nearest image) and its length dist > 0, for a caller that has
+ * both already (the contact loop, which needs |d| to decide whether the
+ * pair is in reach at all).
+ */
+void contact_geom_separation(const double d[3], double dist,
+                             const double v_i[3], const double omega_i[3],
+                             double r_i, const double v_j[3],
+                             const double omega_j[3], double r_j,
+                             adem_contact_geom *geom);
 
 /* Writes a formatted message into *err (if err is not NULL) and returns status. */
 adem_status adem_error_set(adem_error *err, adem_status status,

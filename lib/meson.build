@@ -27,12 +27,18 @@ adem_inc = include_directories('.')
 # around it.  Measured (callgrind, settled Table S2 packing): 1160 -> 912
 # instructions per particle-step in the contact loop; the results are bit
 # for bit the same.
+#
+# -ffp-contract=off: no fused multiply-adds, on any machine; the contact
+# loop has a copy for newer x86-64 processors (ADEM_HOT, lib/internal.h),
+# and both copies must round alike.
 adem_c_args = cc.get_supported_arguments('-fno-semantic-interposition',
-                                         '-fno-math-errno')
+                                         '-fno-math-errno',
+                                         '-ffp-contract=off')
 
 libadem = library('adem', adem_sources,
   include_directories : adem_inc,
   c_args : adem_c_args,
+  link_args : adem_c_args,   # with b_lto the code is generated at the link
   dependencies : [m_dep, gsl_dep, omp_dep],
   version : meson.project_version(),
   install : true)

@@ -44,7 +44,7 @@ void adem_rolling_resist(const adem_pair *pair, double theta_crit,
   const double R = pair->R;
   const double xi_crit = theta_crit * R;
   const double k_r = adem_rolling_stiffness(pair, normal->a);
-  double v_L[3], old[3], xi_len;
+  double v_L[3], old[3], xi_len2;
   int c;
 
   /* [doc:rolling-resist] */
@@ -59,12 +59,12 @@ void adem_rolling_resist(const adem_pair *pair, double theta_crit,
 
   out->slipped = 0;
   out->E_slip = 0;
-  xi_len = vec3_norm(xi);
-  if (xi_len > xi_crit) {
+  xi_len2 = vec3_dot(xi, xi);
+  if (xi_len2 > xi_crit * xi_crit) {   /* |xi| > xi_crit, compared squared */
     double trial[3];
     for (c = 0; c < 3; c++)
       trial[c] = xi[c];
-    vec3_scale(xi, xi_crit / xi_len);
+    vec3_scale(xi, xi_crit / sqrt(xi_len2));
     out->slipped = 1;
     /* The rolling spring's stiffness per unit of xi is k_r / R (its energy
        is k_r |xi|^2 / (2R)), so the loss has the form of the sliding one. */
