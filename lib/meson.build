@@ -24,7 +24,7 @@ adem_inc = include_directories('.')
 # The library never reads errno after a math function, so it tells the
 # compiler not to set it: otherwise every sqrt() in the contact loop is a
 # test and a rarely taken call to libm, whose registers the loop must save
-# around it.  Measured (callgrind, settled Table S2 packing): 1160 -> 912
+# around it.  Measured (bench/instructions.sh): 973 -> 912
 # instructions per particle-step in the contact loop; the results are bit
 # for bit the same.
 #
