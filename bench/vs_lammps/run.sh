@@ -25,6 +25,12 @@
 #   SKIP_LAMMPS=1, SKIP_ADEM=1   run only one side
 #   THREADS2=0      skip adem's second run on 2 OpenMP threads (default: run
 #                   it, and print the speed-up; it needs both cores free)
+#   SIDE_BY_SIDE=1  run LAMMPS and adem's one-thread run at the same time,
+#                   one per core (adem's 2-thread run follows), so that both
+#                   codes see the same machine: on this shared machine the
+#                   same binary has run 36 % slower in one hour than in the
+#                   next, which makes runs made one after the other a poor
+#                   comparison
 #
 # Particle-steps count the released (moving) particles only: particle k
 # (k = 0 .. N-1) is present for N K - k K of the N K steps, so the run has
@@ -81,22 +87,35 @@ elapsed_s() {  # h:mm:ss or m:ss.ss -> seconds
 need_pkg /usr/bin/time time
 
 # ------------------------------------------------------------------ LAMMPS
-lmp_wall=""; lmp_loop=""; lmp_rss=""; lmp_cpu=""; lmp_cmd=""
-if [ "${SKIP_LAMMPS:-0}" != 1 ]; then
-  need_pkg lmp lammps
-  if [ -n "${LAMMPS_DIR:-}" ]; then
-    lmp_dir=$LAMMPS_DIR
-    lmp_cmd="(reused $LAMMPS_DIR)"
-  else
-    lmp_dir=$OUT/lammps
-    mkdir -p "$lmp_dir"
-    lmp_cmd="cd $lmp_dir && OMP_NUM_THREADS=1 /usr/bin/time -v -o time.txt lmp -in $here/in.table_s2 -var nrelease $NRELEASE -var seed $SEED -var substrate $SUBSTRATE -log log.lammps > screen.txt"
-    echo "run.sh: LAMMPS: $lmp_cmd" >&2
-    (cd "$lmp_dir" && OMP_NUM_THREADS=1 /usr/bin/time -v -o time.txt \
-       lmp -in "$here/in.table_s2" -var nrelease "$NRELEASE" -var seed "$SEED" \
-           -var substrate "$SUBSTRATE" -log log.lammps > screen.txt 2>&1) || {
-      echo "run.sh: LAMMPS failed; see $lmp_dir/screen.txt" >&2; exit 1; }
+lmp_wall=""; lmp_loop=""; lmp_rss=""; lmp_cpu=""; lmp_cmd=""; lmp_pid=""
+run_lammps() {
+  (cd "$lmp_dir" && OMP_NUM_THREADS=1 /usr/bin/time -v -o time.txt \
+     lmp -in "$here/in.table_s2" -var nrelease "$NRELEASE" -var seed "$SEED" \
+         -var substrate "$SUBSTRATE" -log log.lammps > screen.txt 2>&1)
+}
+start_lammps() {
+  if [ "${SKIP_LAMMPS:-0}" != 1 ]; then
+    need_pkg lmp lammps
+    if [ -n "${LAMMPS_DIR:-}" ]; then
+      lmp_dir=$LAMMPS_DIR
+      lmp_cmd="(reused $LAMMPS_DIR)"
+    else
+      lmp_dir=$OUT/lammps
+      mkdir -p "$lmp_dir"
+      lmp_cmd="cd $lmp_dir && OMP_NUM_THREADS=1 /usr/bin/time -v -o time.txt lmp -in $here/in.table_s2 -var nrelease $NRELEASE -var seed $SEED -var substrate $SUBSTRATE -log log.lammps > screen.txt"
+      echo "run.sh: LAMMPS: $lmp_cmd" >&2
+      if [ "${SIDE_BY_SIDE:-0}" = 1 ]; then
+        echo "run.sh: SIDE_BY_SIDE=1: LAMMPS runs on one core while adem runs on the other" >&2
+        run_lammps & lmp_pid=$!
+      else
+        run_lammps || { echo "run.sh: LAMMPS failed; see $lmp_dir/screen.txt" >&2; exit 1; }
+      fi
+    fi
   fi
+}
+
+# read_lammps: LAMMPS's times and memory from $lmp_dir
+read_lammps() {
   lmp_loop=$(sed -n 's/^Loop time of \([0-9.eE+-]*\) on .*/\1/p' "$lmp_dir/screen.txt" | tail -n 1)
   lmp_wall=$(elapsed_s "$(time_field "$lmp_dir/time.txt" 'Elapsed (wall clock) time (h:mm:ss or m:ss)')")
   lmp_rss=$(time_field "$lmp_dir/time.txt" 'Maximum resident set size (kbytes)')
@@ -109,7 +128,8 @@ if [ "${SKIP_LAMMPS:-0}" != 1 ]; then
   if [ -n "$mobile" ] && [ "$mobile" != "$NRELEASE" ]; then
     echo "run.sh: WARNING: LAMMPS ended with $mobile of $NRELEASE released particles (lost through the top); particle-steps are then an overestimate" >&2
   fi
-fi
+}
+start_lammps
 
 # ------------------------------------------------------------------ adem
 # adem-deposit takes key=value arguments (adem-deposit --help-config).
@@ -173,12 +193,21 @@ if [ "${SKIP_ADEM:-0}" != 1 ]; then
     fi
     run_adem "$OUT/adem" 1
     adem_cmd=$run_cmd; adem_wall=$run_wall; adem_rss=$run_rss; adem_cpu=$run_cpu; adem_loop=$run_loop
+    if [ -n "$lmp_pid" ]; then
+      wait "$lmp_pid" || { echo "run.sh: LAMMPS failed; see $lmp_dir/screen.txt" >&2; exit 1; }
+      lmp_pid=""
+    fi
     if [ "${THREADS2:-1}" != 0 ] && [ -n "$adem_wall" ]; then
       run_adem "$OUT/adem-2threads" 2
       adem2_cmd=$run_cmd; adem2_wall=$run_wall; adem2_cpu=$run_cpu
     fi
   fi
 fi
+
+if [ -n "$lmp_pid" ]; then
+  wait "$lmp_pid" || { echo "run.sh: LAMMPS failed; see $lmp_dir/screen.txt" >&2; exit 1; }
+fi
+[ "${SKIP_LAMMPS:-0}" != 1 ] && read_lammps
 
 # ------------------------------------------------------------------ report
 rate() { [ -n "$1" ] && awk -v p="$psteps" -v t="$1" 'BEGIN { printf "%.3g", p / t }' || echo "-"; }
