@@ -32,19 +32,22 @@
 
 /*
  * ADEM_HOT marks the loops of a time step (the contact loop and the
- * passes over particles): ADEM_FLATTEN, and, with GCC on x86-64 Linux, two
- * copies of the loop, one for the baseline x86-64 that Debian builds for
- * and one for x86-64-v3 (AVX2 era: Haswell and later, Zen), picked when
- * the library loads (GCC's target_clones).  The v3 copy spends fewer
+ * passes over particles): ADEM_FLATTEN, and, with GCC on x86-64 Linux
+ * (glibc), two copies of the loop, one for the baseline x86-64 that Debian
+ * builds for and one for x86-64-v3 (AVX2 era: Haswell and later, Zen),
+ * picked when the library loads (GCC's target_clones, through glibc's
+ * ifuncs; -DADEM_NO_CLONES turns it off).  The v3 copy spends fewer
  * instructions shuffling registers (three-operand VEX forms): measured
- * (callgrind, settled Table S2 packing) 901 -> 756 instructions per
- * particle-step in the contact loop.  Both copies do the same arithmetic
+ * (bench/instructions.sh) 901 -> 756 instructions per particle-step in
+ * the contact loop.  Both copies do the same arithmetic
  * in the same order: the library is built with -ffp-contract=off (no fused
  * multiply-adds, which round differently), so a result does not depend on
  * which copy ran.
  */
+#include <limits.h>   /* for __GLIBC__, whose ifuncs pick the copy */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
-    defined(__linux__) && __GNUC__ >= 11 && !defined(ADEM_NO_CLONES)
+    defined(__linux__) && defined(__GLIBC__) && __GNUC__ >= 11 && \
+    !defined(ADEM_NO_CLONES)
 #define ADEM_HOT ADEM_FLATTEN __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else
 #define ADEM_HOT ADEM_FLATTEN
