@@ -607,24 +607,6 @@ const adem_cells_pair *adem_cells_pairs(const adem_cells *c, size_t *n_pairs)
   return c->pairs;
 }
 
-/*
- * The move d of a coordinate along a periodic axis since the last build,
- * as its minimum image for |d| < 3L/2 (a caller that keeps its positions
- * in the box, or lets them cross a face by a little, has |d| < L).  For
- * those it is what adem_cells_min_image()'s d - L round(d / L) gives (but
- * at |d| = L/2 exactly, far beyond any skin), without a division and a
- * call to round() per sphere and step; a larger |d| stays at least L/2,
- * more than the skin, so it asks for a rebuild, which is always safe.
- */
-static double wrapped_move(double d, double L)
-{
-  if (d > 0.5 * L)
-    return d - L;
-  if (d < -0.5 * L)
-    return d + L;
-  return d;
-}
-
 /* [doc:needs-rebuild] */
 int adem_cells_needs_rebuild(const adem_cells *c, size_t n, const double *x,
                              const double *y, const double *z)
@@ -641,8 +623,10 @@ int adem_cells_needs_rebuild(const adem_cells *c, size_t n, const double *x,
   limit2 = limit * limit;
   for (k = 0; k < n; k++) {
     double d[3];
-    d[0] = wrapped_move(x[k] - c->x0[k], c->def.L_x);
-    d[1] = wrapped_move(y[k] - c->y0[k], c->def.L_y);
+    /* |d| >= 3L/2 (a caller's positions a period apart) comes out at least
+       L/2, more than the skin: a rebuild, which is always safe. */
+    d[0] = periodic_min_image(x[k] - c->x0[k], c->def.L_x);
+    d[1] = periodic_min_image(y[k] - c->y0[k], c->def.L_y);
     d[2] = z[k] - c->z0[k];
     /* Written so that NaN asks for a rebuild (which will then refuse it). */
     if (!(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= limit2))

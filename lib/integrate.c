@@ -188,23 +188,6 @@ static int n_threads(const adem_world *w)
 }
 #endif
 
-/*
- * The minimum image of a separation d along a periodic axis of period L.
- * Positions are kept in [0, L), so |d| < L and one conditional shift
- * suffices.  It agrees with adem_cells_min_image()'s d - L round(d / L)
- * except at |d| = L/2 exactly, where no pair is within range (the box is
- * at least twice the list cutoff), and it spares the hottest loop a call
- * to round().
- */
-static double min_image(double d, double L)
-{
-  if (d >= 0.5 * L)
-    return d - L;
-  if (d < -0.5 * L)
-    return d + L;
-  return d;
-}
-
 /* Step 4: every pair slot.  dt = 0 evaluates without advancing histories. */
 ADEM_HOT static void eval_pairs(adem_world *w, double dt, events *total)
 {
@@ -224,8 +207,8 @@ ADEM_HOT static void eval_pairs(adem_world *w, double dt, events *total)
     int c;
 
     /* d = x_j - x_i, to the image of j nearest to i */
-    d[0] = min_image(w->x[0][j] - w->x[0][i], L_x);
-    d[1] = min_image(w->x[1][j] - w->x[1][i], L_y);
+    d[0] = periodic_min_image(w->x[0][j] - w->x[0][i], L_x);
+    d[1] = periodic_min_image(w->x[1][j] - w->x[1][i], L_y);
     d[2] = w->x[2][j] - w->x[2][i];
     dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     /* Quick exit for the common case: apart and not bonded. */
@@ -264,10 +247,10 @@ ADEM_HOT static void eval_pairs(adem_world *w, double dt, events *total)
  * while its force is at hand, instead of in a separate pass: nothing else
  * in this pass reads the particle's velocity after its own wall contact.
  */
-ADEM_HOT static void gather(adem_world *w, double dt, int kick,
-                                double half_dt, events *total)
+ADEM_HOT static void gather(adem_world *w, double dt, int kick, events *total)
 {
   size_t made = 0, broken = 0, slips = 0;
+  const double half_dt = 0.5 * dt;
   long p, n = (long)w->n;
   const world_slot *slots = w->slots;
   const size_t *csr_start = w->csr_start, *csr_entry = w->csr_entry;
@@ -362,7 +345,7 @@ static adem_status compute_forces(adem_world *w, double dt, int kick,
     }
   }
   eval_pairs(w, dt, &ev);
-  gather(w, dt, kick, 0.5 * dt, &ev);
+  gather(w, dt, kick, &ev);
   w->stats.made += ev.made;
   w->stats.broken += ev.broken;
   w->stats.slips += ev.slips;
@@ -378,11 +361,12 @@ static adem_status compute_forces(adem_world *w, double dt, int kick,
  * Steps 1 and 2 in one pass over the particles: half a kick with the
  * forces of the last evaluation, then the drift with the new velocity.
  */
-ADEM_HOT static void kick_drift(adem_world *w, double half_dt, double dt)
+ADEM_HOT static void kick_drift(adem_world *w, double dt)
 {
   long p, n = (long)w->n;
+  const double half_dt = 0.5 * dt;
   const double L_x = w->def.L_x, L_y = w->def.L_y;
-  double *restrict x = w->x[0], *restrict y = w->x[1], *restrict z = w->x[2];
+  double *x = w->x[0], *y = w->x[1], *z = w->x[2];
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
     if (n >= MIN_PARALLEL_ITEMS)
@@ -427,7 +411,7 @@ adem_status adem_integrate_run(adem_world *world, size_t n_steps, adem_error *er
   }
   /* [doc:step-loop] */
   for (step = 0; step < n_steps; step++) {
-    kick_drift(w, 0.5 * dt, dt);          /* steps 1, 2 */
+    kick_drift(w, dt);                    /* steps 1, 2 */
     if ((status = compute_forces(w, dt, 1, err)))   /* steps 3-6 */
       return status;
     w->steps++;

@@ -65,6 +65,24 @@ void contact_geom_separation(const double d[3], double dist,
                              const double omega_j[3], double r_j,
                              adem_contact_geom *geom);
 
+/*
+ * The minimum image of a separation (or a move) d along a periodic axis of
+ * period L, for |d| < 3L/2: positions kept in [0, L) give |d| < L, and
+ * one conditional shift then does what d - L round(d / L) does (but at
+ * |d| = L/2 exactly, where no pair is in range and no move is under the
+ * skin), without a division and a call to round().  A larger |d| stays at
+ * least L/2.  Used by the contact loop and by the rebuild test, once per
+ * pair and per sphere and step.
+ */
+static inline double periodic_min_image(double d, double L)
+{
+  if (d >= 0.5 * L)
+    return d - L;
+  if (d < -0.5 * L)
+    return d + L;
+  return d;
+}
+
 /* Writes a formatted message into *err (if err is not NULL) and returns status. */
 adem_status adem_error_set(adem_error *err, adem_status status,
                            const char *format, ...) ADEM_PRINTF(3, 4);
