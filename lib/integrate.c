@@ -114,17 +114,12 @@ adem_status adem_integrate_dt_check(const adem_world_def *def, double dt,
 /* One contact                                                      */
 /* ---------------------------------------------------------------- */
 
-/* Event counts of one evaluation pass (integer: exact in any order). */
-typedef struct {
-  size_t made, broken, slips;
-} events;
-
 /*
  * Evaluates slot s for geometry g, updating its history, forces and
  * dissipation.  Returns the events it produced in *ev.
  */
 static void eval_slot(const adem_world *w, world_slot *s,
-                      const adem_contact_geom *g, double dt, events *ev)
+                      const adem_contact_geom *g, double dt, world_events *ev)
 {
   adem_contact_force out;
   int was = s->h.in_contact;
@@ -188,10 +183,51 @@ static int n_threads(const adem_world *w)
 }
 #endif
 
-/* Step 4: every pair slot.  dt = 0 evaluates without advancing histories. */
-ADEM_HOT static void eval_pairs(adem_world *w, double dt, events *total)
+void world_eval_pair(const adem_world *w, world_slot *s, const double d[3],
+                     double dist, double dt, world_events *ev)
+{
+  size_t i = s->i, j = s->j;
+  double v_j[3], w_j[3], v_i[3], w_i[3];
+  adem_contact_geom g;
+  int c;
+  for (c = 0; c < 3; c++) {
+    v_i[c] = w->v[c][i];
+    w_i[c] = w->omega[c][i];
+    v_j[c] = w->v[c][j];
+    w_j[c] = w->omega[c][j];
+  }
+  contact_geom_separation(d, dist, v_i, w_i, w->r[i], v_j, w_j, w->r[j], &g);
+  eval_slot(w, s, &g, dt, ev);
+}
+
+/*
+ * Step 4: every pair slot.  dt = 0 evaluates without advancing histories.
+ *
+ * The slots go BLOCK at a time through contact_block.c, which runs the
+ * laws on several contacts at once.  Built with -DADEM_NO_BLOCKS, the
+ * library runs instead the loop below on one slot at a time: the
+ * reference that the blocked loop is tested against (tests/meson.build),
+ * with the same results to the last bit.
+ */
+ADEM_HOT static void eval_pairs(adem_world *w, double dt, world_events *total)
 {
   size_t made = 0, broken = 0, slips = 0;
+#ifndef ADEM_NO_BLOCKS
+  long q, n_blocks = ((long)w->n_slots + BLOCK - 1) / BLOCK;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
+    reduction(+ : made, broken, slips) if (n_blocks * BLOCK >= MIN_PARALLEL_ITEMS)
+#endif
+  for (q = 0; q < n_blocks; q++) {
+    world_events ev = { 0, 0, 0 };
+    long last = (q + 1) * BLOCK;
+    world_eval_block(w, q * BLOCK, last < (long)w->n_slots ? last : (long)w->n_slots,
+                     dt, &ev);
+    made += ev.made;
+    broken += ev.broken;
+    slips += ev.slips;
+  }
+#else
   long k, n_slots = (long)w->n_slots;
   const double L_x = w->def.L_x, L_y = w->def.L_y;
 #ifdef _OPENMP
@@ -201,10 +237,8 @@ ADEM_HOT static void eval_pairs(adem_world *w, double dt, events *total)
   for (k = 0; k < n_slots; k++) {
     world_slot *s = &w->slots[k];
     size_t i = s->i, j = s->j;
-    double d[3], dist2, dist, reach, v_j[3], w_j[3], v_i[3], w_i[3];
-    adem_contact_geom g;
-    events ev = { 0, 0, 0 };
-    int c;
+    double d[3], dist2, dist, reach;
+    world_events ev = { 0, 0, 0 };
 
     /* d = x_j - x_i, to the image of j nearest to i */
     d[0] = periodic_min_image(w->x[0][j] - w->x[0][i], L_x);
@@ -224,18 +258,12 @@ ADEM_HOT static void eval_pairs(adem_world *w, double dt, events *total)
     dist = sqrt(dist2);
     if (!(dist > 0))
       continue;   /* coincident centres: no normal; the instability check reports it */
-    for (c = 0; c < 3; c++) {
-      v_i[c] = w->v[c][i];
-      w_i[c] = w->omega[c][i];
-      v_j[c] = w->v[c][j];
-      w_j[c] = w->omega[c][j];
-    }
-    contact_geom_separation(d, dist, v_i, w_i, w->r[i], v_j, w_j, w->r[j], &g);
-    eval_slot(w, s, &g, dt, &ev);
+    world_eval_pair(w, s, d, dist, dt, &ev);
     made += ev.made;
     broken += ev.broken;
     slips += ev.slips;
   }
+#endif
   total->made += made;
   total->broken += broken;
   total->slips += slips;
@@ -247,7 +275,7 @@ ADEM_HOT static void eval_pairs(adem_world *w, double dt, events *total)
  * while its force is at hand, instead of in a separate pass: nothing else
  * in this pass reads the particle's velocity after its own wall contact.
  */
-ADEM_HOT static void gather(adem_world *w, double dt, int kick, events *total)
+ADEM_HOT static void gather(adem_world *w, double dt, int kick, world_events *total)
 {
   size_t made = 0, broken = 0, slips = 0;
   const double half_dt = 0.5 * dt;
@@ -284,7 +312,7 @@ ADEM_HOT static void gather(adem_world *w, double dt, int kick, events *total)
       if (s->h.in_contact || gap <= 0) {
         adem_contact_geom g;
         double x[3], v[3], om[3];
-        events ev = { 0, 0, 0 };
+        world_events ev = { 0, 0, 0 };
         for (c = 0; c < 3; c++) {
           x[c] = w->x[c][p];
           v[c] = w->v[c][p];
@@ -326,7 +354,7 @@ ADEM_HOT static void gather(adem_world *w, double dt, int kick, events *total)
 static adem_status compute_forces(adem_world *w, double dt, int kick,
                                   adem_error *err)
 {
-  events ev = { 0, 0, 0 };
+  world_events ev = { 0, 0, 0 };
   adem_status status;
   if (w->need_rebuild ||
       adem_cells_needs_rebuild(w->cells, w->n, w->x[0], w->x[1], w->x[2])) {

@@ -544,6 +544,20 @@ void adem_jkr_table_knots(const adem_jkr_table *table, const double **d,
     *x = table->x + TABLE_MARGIN;
 }
 
+/* internal.h: what the blocked contact loop needs to run table_lookup()
+   on several contacts at once. */
+jkr_table_layout jkr_table_get_layout(const adem_jkr_table *table)
+{
+  jkr_table_layout l;
+  l.coef = table->coef;
+  l.u_first = table->u_first;
+  l.inv_h = table->inv_h;
+  l.u_max = table->u_max;
+  l.k_last = (int)(table->n_all - 2);   /* n <= 10^7 */
+  l.d_max = table->info.d_max;
+  return l;
+}
+
 /* [doc:table-eval] */
 adem_status adem_jkr_table_eval(const adem_jkr_table *table, double d,
                                 double *F_hat, double *x)

@@ -9,7 +9,7 @@ adem_headers = files(
 
 adem_sources = files(
   'error.c', 'params.c', 'jkr.c', 'friction.c', 'rolling.c', 'contact.c',
-  'cells.c', 'world.c', 'integrate.c', 'deposit.c',
+  'cells.c', 'world.c', 'integrate.c', 'contact_block.c', 'deposit.c',
   'packing.c',
   'version.c')
 
@@ -31,8 +31,15 @@ adem_inc = include_directories('.')
 # -ffp-contract=off: no fused multiply-adds, on any machine; the contact
 # loop has a copy for newer x86-64 processors (ADEM_HOT, lib/internal.h),
 # and both copies must round alike.
+#
+# -fno-trapping-math: adem never enables floating-point traps, so the
+# compiler may compute both sides of a choice such as "slips ? capped :
+# trial" and keep one, which is what lets it vectorise the blocked
+# contact loop (contact_block.c).  Every operation still rounds as IEEE
+# 754 says; only the exception flags, which adem never reads, may differ.
 adem_c_args = cc.get_supported_arguments('-fno-semantic-interposition',
                                          '-fno-math-errno',
+                                         '-fno-trapping-math',
                                          '-ffp-contract=off')
 
 libadem = library('adem', adem_sources,

@@ -98,4 +98,27 @@ adem_status world_rebuild(adem_world *w, adem_error *err);
 void world_save(const adem_world *w, void *writer);
 adem_status world_load(adem_world *w, void *reader, adem_error *err);
 
+/* Event counts of one evaluation pass (integer: exact in any order). */
+typedef struct world_events {
+  size_t made, broken, slips;
+} world_events;
+
+/*
+ * integrate.c: evaluates slot s (a pair of spheres at separation d = x_j -
+ * x_i, nearest image, of length dist > 0) one contact at a time, updating
+ * its history, forces and dissipation, and counts its events into *ev.
+ */
+void world_eval_pair(const adem_world *w, world_slot *s, const double d[3],
+                     double dist, double dt, world_events *ev);
+
+/*
+ * contact_block.c: evaluates slots [first, last) of the pair list, BLOCK
+ * of them at a time, with the same results, bit for bit, as
+ * world_eval_pair() on each that is in reach (and, on the others, the
+ * contact loop's quick exit).  last - first <= BLOCK.
+ */
+#define BLOCK 32
+void world_eval_block(adem_world *w, long first, long last, double dt,
+                      world_events *ev);
+
 #endif /* ADEM_WORLD_IMPL_H */

@@ -80,6 +80,25 @@ h5_same_exe = executable('h5_same', 'h5_same.c', dependencies : [hdf5_dep])
 test('resume', bash, args : [files('test_resume.sh'), adem_deposit_exe, h5_same_exe],
      suite : 'unit', timeout : 300, is_parallel : false)
 
+# The blocked contact loop (lib/contact_block.c) against the loop over one
+# contact at a time that it stands in for: the library compiled again with
+# -DADEM_NO_BLOCKS, statically; blocked_state.c built against each must
+# print the same digests of the same depositions (tests/test_blocked.sh).
+libadem_ref = static_library('adem_ref', adem_sources, version_h,
+  include_directories : adem_inc,
+  c_args : adem_c_args + ['-DADEM_NO_BLOCKS'],
+  dependencies : [m_dep, gsl_dep, omp_dep])
+blocked_state_exe = executable('blocked_state', 'blocked_state.c',
+  dependencies : [adem_dep])
+blocked_state_ref_exe = executable('blocked_state_ref', 'blocked_state.c',
+  include_directories : adem_inc,
+  link_with : libadem_ref,
+  link_args : adem_c_args,
+  dependencies : [gsl_dep, m_dep, omp_dep])
+test('blocked', bash,
+  args : [files('test_blocked.sh'), blocked_state_exe, blocked_state_ref_exe],
+  suite : 'unit', timeout : 300, is_parallel : false)
+
 # When things go wrong (tests/test_failures.sh): hostile checkpoints for
 # --resume (a table of them, each refused with a message, never a crash), a
 # full disk (ulimit -f) keeps the last good checkpoint, a lost output
