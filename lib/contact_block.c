@@ -92,6 +92,17 @@ static inline void lane_to_tangent_plane(double v[3][BLOCK], double n[3][BLOCK],
   v[2][b] = keep ? v2 : flat ? p2 * scale : 0;
 }
 
+static inline void block_set_pair(block *k, int b, const adem_pair *pair)
+{
+  k->R[b] = pair->R;
+  k->m_eff[b] = pair->m_eff;
+  k->E_eff[b] = pair->E_eff;
+  k->G_eff[b] = pair->G_eff;
+  k->F_c[b] = pair->F_c;
+  k->a0[b] = pair->a0;
+  k->delta_c[b] = pair->delta_c;
+}
+
 /* contact_geom_separation() and the normal law (adem_jkr_normal() with a table). */
 static void stage_normal(block *k, int nb, const adem_model *model,
                          const jkr_table_layout *table)
@@ -325,6 +336,12 @@ void world_eval_block(adem_world *w, long first, long last, double dt,
 {
   const double L_x = w->def.L_x, L_y = w->def.L_y;
   const jkr_table_layout table = jkr_table_get_layout(w->table);
+  /* A lane needs a JKR pair (w > 0) pressed less than half the table's
+     range; when every pair is alike, one limit serves all. */
+  const adem_pair *all = w->pair_all;
+  const double half_range = 0.5 * table.d_max;
+  const double limit_all = all == NULL || all->w == 0 ? -INFINITY
+                                                      : half_range * all->delta_c;
   block k;
   long q;
   int nb = 0, b, c;
@@ -352,7 +369,9 @@ void world_eval_block(adem_world *w, long first, long last, double dt,
     if (!(dist > 0))
       continue;   /* coincident centres: no normal; the instability check reports it */
     delta = reach - dist;
-    if (s->pair.w == 0 || !(delta <= 0.5 * table.d_max * s->pair.delta_c)) {
+    if (!(delta <= (all != NULL ? limit_all
+                                : s->pair.w == 0 ? -INFINITY
+                                                 : half_range * s->pair.delta_c))) {
       world_eval_pair(w, s, d, dist, dt, ev);   /* one at a time */
       continue;
     }
@@ -369,19 +388,17 @@ void world_eval_block(adem_world *w, long first, long last, double dt,
     k.delta[nb] = delta;
     k.r_i[nb] = w->r[i];
     k.r_j[nb] = w->r[j];
-    k.R[nb] = s->pair.R;
-    k.m_eff[nb] = s->pair.m_eff;
-    k.E_eff[nb] = s->pair.E_eff;
-    k.G_eff[nb] = s->pair.G_eff;
-    k.F_c[nb] = s->pair.F_c;
-    k.a0[nb] = s->pair.a0;
-    k.delta_c[nb] = s->pair.delta_c;
+    if (all == NULL)
+      block_set_pair(&k, nb, &s->pair);
     k.was[nb] = s->h.in_contact;
     k.phi_t[nb] = s->h.phi_t;
     nb++;
   }
   if (nb == 0)
     return;
+  if (all != NULL)
+    for (b = 0; b < nb; b++)
+      block_set_pair(&k, b, all);
   stage_normal(&k, nb, &w->def.model, &table);
   stage_slide(&k, nb, w->def.model.mu_f, dt);
   stage_roll(&k, nb, w->def.model.theta_crit, dt);

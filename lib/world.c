@@ -200,6 +200,8 @@ adem_world *adem_world_alloc(const adem_world_def *def, adem_error *err)
      with R (as R^(1/3)): the widest-reaching pair is two r_max spheres. */
   adem_jkr_pair(def->r_max, &def->material, def->r_max, &def->material,
                 def->model.w, &widest, NULL);
+  w->widest = widest;
+  w->pair_all = def->r_min == def->r_max ? &w->widest : NULL;
   cd.L_x = def->L_x;
   cd.L_y = def->L_y;
   /* Without a wall any finite height is allowed: a floor far below. */

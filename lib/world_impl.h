@@ -51,6 +51,9 @@ struct adem_world {
   double *r, *m, *inv_m, *inv_I;
   world_slot *wall;            /* n of them (used only if def.wall) */
 
+  adem_pair widest;            /* the pair of two r_max spheres */
+  const adem_pair *pair_all;   /* &widest if every sphere is alike (r_min =
+                                  r_max: every pair is widest), else NULL */
   world_slot *slots;           /* the pair list */
   size_t n_slots, cap_slots;
   world_slot *slots_spare;     /* the next pair list, built during a rebuild */
