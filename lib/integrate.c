@@ -270,6 +270,47 @@ ADEM_HOT static void eval_pairs(adem_world *w, double dt, world_events *total)
 }
 
 /*
+ * The share [*lo, *hi) of n items that the calling thread takes inside a
+ * parallel region (all of them outside one): contiguous, as a static
+ * schedule would give.
+ */
+static void thread_range(long n, long *lo, long *hi)
+{
+#ifdef _OPENMP
+  long t = omp_get_thread_num(), n_t = omp_get_num_threads();
+#else
+  long t = 0, n_t = 1;
+#endif
+  long chunk = n / n_t, extra = n % n_t;
+  *lo = t * chunk + (t < extra ? t : extra);
+  *hi = *lo + chunk + (t < extra ? 1 : 0);
+}
+
+/*
+ * v += F (1/m) dt/2 on items [lo, hi): a half kick of one component.
+ * Separate arrays that the compiler may assume apart (restrict), so that
+ * it vectorises the loop; the arithmetic per item is as written.
+ */
+static inline void half_kick(double *restrict v, const double *restrict F,
+                             const double *restrict inv_m, double half_dt,
+                             long lo, long hi)
+{
+  long p;
+  for (p = lo; p < hi; p++)
+    v[p] += F[p] * inv_m[p] * half_dt;
+}
+
+/* The half kick of velocities and angular velocities, items [lo, hi). */
+static void kick_range(adem_world *w, double half_dt, long lo, long hi)
+{
+  int c;
+  for (c = 0; c < 3; c++) {
+    half_kick(w->v[c], w->force[c], w->inv_m, half_dt, lo, hi);
+    half_kick(w->omega[c], w->torque[c], w->inv_I, half_dt, lo, hi);
+  }
+}
+
+/*
  * Step 5: per particle, sum its slots in order, add wall and gravity; then,
  * if kick is set, give the particle the second half kick (step 6) at once,
  * while its force is at hand, instead of in a separate pass: nothing else
@@ -279,14 +320,17 @@ ADEM_HOT static void gather(adem_world *w, double dt, int kick, world_events *to
 {
   size_t made = 0, broken = 0, slips = 0;
   const double half_dt = 0.5 * dt;
-  long p, n = (long)w->n;
+  long n = (long)w->n;
   const world_slot *slots = w->slots;
   const size_t *csr_start = w->csr_start, *csr_entry = w->csr_entry;
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
-    reduction(+ : made, broken, slips) if (n >= MIN_PARALLEL_ITEMS)
+#pragma omp parallel num_threads(n_threads(w)) reduction(+ : made, broken, slips) \
+    if (n >= MIN_PARALLEL_ITEMS)
 #endif
-  for (p = 0; p < n; p++) {
+  {
+  long p, lo, hi;
+  thread_range(n, &lo, &hi);
+  for (p = lo; p < hi; p++) {
     double F[3] = { 0, 0, 0 }, T[3] = { 0, 0, 0 };
     size_t e;
     int c;
@@ -336,11 +380,9 @@ ADEM_HOT static void gather(adem_world *w, double dt, int kick, world_events *to
       w->force[c][p] = F[c];
       w->torque[c][p] = T[c];
     }
-    if (kick)
-      for (c = 0; c < 3; c++) {
-        w->v[c][p] += F[c] * w->inv_m[p] * half_dt;
-        w->omega[c][p] += T[c] * w->inv_I[p] * half_dt;
-      }
+  }
+  if (kick)
+    kick_range(w, half_dt, lo, hi);
   }
   total->made += made;
   total->broken += broken;
@@ -386,35 +428,44 @@ static adem_status compute_forces(adem_world *w, double dt, int kick,
 
 /* [doc:kick-drift] */
 /*
- * Steps 1 and 2 in one pass over the particles: half a kick with the
- * forces of the last evaluation, then the drift with the new velocity.
+ * x += v dt on items [lo, hi) of one axis; with period L > 0 the result is
+ * wrapped into [0, L) by at most one period: a particle never crosses a
+ * whole box in one step (the pair list would be stale long before).
+ */
+static inline void drift(double *restrict x, const double *restrict v, double dt,
+                         double L, long lo, long hi)
+{
+  long p;
+  if (L > 0)
+    for (p = lo; p < hi; p++) {
+      double x_new = x[p] + v[p] * dt;
+      x[p] = x_new < 0 ? x_new + L : x_new >= L ? x_new - L : x_new;
+    }
+  else
+    for (p = lo; p < hi; p++)
+      x[p] += v[p] * dt;
+}
+
+/*
+ * Steps 1 and 2: half a kick with the forces of the last evaluation, then
+ * the drift with the new velocity, each thread on its own share of the
+ * particles, as loops over one array each that the compiler vectorises.
  */
 ADEM_HOT static void kick_drift(adem_world *w, double dt)
 {
-  long p, n = (long)w->n;
+  long n = (long)w->n;
   const double half_dt = 0.5 * dt;
   const double L_x = w->def.L_x, L_y = w->def.L_y;
-  double *x = w->x[0], *y = w->x[1], *z = w->x[2];
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
-    if (n >= MIN_PARALLEL_ITEMS)
+#pragma omp parallel num_threads(n_threads(w)) if (n >= MIN_PARALLEL_ITEMS)
 #endif
-  for (p = 0; p < n; p++) {
-    double x_new, y_new;
-    int c;
-    for (c = 0; c < 3; c++) {
-      w->v[c][p] += w->force[c][p] * w->inv_m[p] * half_dt;
-      w->omega[c][p] += w->torque[c][p] * w->inv_I[p] * half_dt;
-    }
-    x_new = x[p] + w->v[0][p] * dt;
-    y_new = y[p] + w->v[1][p] * dt;
-    /* Wrap by at most one period: a particle never crosses a whole box in
-       one step (the pair list would be stale long before). */
-    if (x_new < 0) x_new += L_x; else if (x_new >= L_x) x_new -= L_x;
-    if (y_new < 0) y_new += L_y; else if (y_new >= L_y) y_new -= L_y;
-    x[p] = x_new;
-    y[p] = y_new;
-    z[p] += w->v[2][p] * dt;
+  {
+    long lo, hi;
+    thread_range(n, &lo, &hi);
+    kick_range(w, half_dt, lo, hi);
+    drift(w->x[0], w->v[0], dt, L_x, lo, hi);
+    drift(w->x[1], w->v[1], dt, L_y, lo, hi);
+    drift(w->x[2], w->v[2], dt, 0, lo, hi);
   }
 }
 /* [/doc:kick-drift] */
