@@ -522,8 +522,13 @@ static adem_status find_pairs_of(adem_cells *c, size_t i, const double *x,
           size_t j = c->cell_list[p - 1];
           double d_x = x[j] - x[i], d_y = y[j] - y[i], d_z = z[j] - z[i];
           double c_ij = r[i] + r[j] + c->def.range + c->def.skin;
-          d_x -= L_x * round(d_x / L_x);
-          d_y -= L_y * round(d_y / L_y);
+          /* The documented test (cells.h) subtracts L round(d / L); for
+             |d| < L/4 the quotient is below 1/2 even after rounding, so
+             round() gives 0 and the division and the call can be skipped. */
+          if (!(fabs(d_x) < 0.25 * L_x))
+            d_x -= L_x * round(d_x / L_x);
+          if (!(fabs(d_y) < 0.25 * L_y))
+            d_y -= L_y * round(d_y / L_y);
           if (d_x * d_x + d_y * d_y + d_z * d_z < c_ij * c_ij) {
             status = push_pair(c, i, j, err);
             if (status)
@@ -608,7 +613,10 @@ const adem_cells_pair *adem_cells_pairs(const adem_cells *c, size_t *n_pairs)
 }
 
 /* [doc:needs-rebuild] */
-int adem_cells_needs_rebuild(const adem_cells *c, size_t n, const double *x,
+/* Spheres tested between two looks for one that moved too far. */
+#define MOVE_CHUNK 256
+
+ADEM_HOT int adem_cells_needs_rebuild(const adem_cells *c, size_t n, const double *x,
                              const double *y, const double *z)
 {
   double limit, limit2;
@@ -621,15 +629,21 @@ int adem_cells_needs_rebuild(const adem_cells *c, size_t n, const double *x,
     return 1;
   limit = c->def.skin / 2;
   limit2 = limit * limit;
-  for (k = 0; k < n; k++) {
-    double d[3];
-    /* |d| >= 3L/2 (a caller's positions a period apart) comes out at least
-       L/2, more than the skin: a rebuild, which is always safe. */
-    d[0] = periodic_min_image(x[k] - c->x0[k], c->def.L_x);
-    d[1] = periodic_min_image(y[k] - c->y0[k], c->def.L_y);
-    d[2] = z[k] - c->z0[k];
-    /* Written so that NaN asks for a rebuild (which will then refuse it). */
-    if (!(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= limit2))
+  /* In chunks without an exit inside, so that the compiler vectorises the
+     test; a rebuild is rare, so finishing the chunk costs nothing. */
+  for (k = 0; k < n; k += MOVE_CHUNK) {
+    size_t q, end = n - k < MOVE_CHUNK ? n : k + MOVE_CHUNK;
+    int moved = 0;
+    for (q = k; q < end; q++) {
+      /* |d| >= 3L/2 (a caller's positions a period apart) comes out at
+         least L/2, more than the skin: a rebuild, which is always safe. */
+      double d_x = periodic_min_image(x[q] - c->x0[q], c->def.L_x);
+      double d_y = periodic_min_image(y[q] - c->y0[q], c->def.L_y);
+      double d_z = z[q] - c->z0[q];
+      /* Written so that NaN asks for a rebuild (which will then refuse it). */
+      moved |= !(d_x * d_x + d_y * d_y + d_z * d_z <= limit2);
+    }
+    if (moved)
       return 1;
   }
   return 0;
