@@ -12,9 +12,10 @@
  *              adds its wall contact and gravity            (parallel over particles)
  *   6. kick    v += F dt/(2m),  Omega += T dt/(2I)
  *
- * Steps 1 and 2 run as one pass over the particles, and so do 5 and 6
- * (each particle is kicked as soon as its force is summed): the same
- * arithmetic in the same order, with two fewer trips through memory.
+ * Steps 1 and 2 share one parallel region, and so do 5 and 6: each
+ * thread kicks and drifts (or sums and kicks) its own share of the
+ * particles, with one fork and join instead of two.  Step 4 goes a block
+ * of slots at a time through contact_block.c.
  *
  * Steps 4 and 5 are what makes the result independent of the number of
  * threads: in 4 every slot writes only itself; in 5 every particle writes
@@ -312,9 +313,9 @@ static void kick_range(adem_world *w, double half_dt, long lo, long hi)
 
 /*
  * Step 5: per particle, sum its slots in order, add wall and gravity; then,
- * if kick is set, give the particle the second half kick (step 6) at once,
- * while its force is at hand, instead of in a separate pass: nothing else
- * in this pass reads the particle's velocity after its own wall contact.
+ * if kick is set, step 6 on the same thread's share of the particles,
+ * whose forces it has just summed (nothing in step 5 reads a velocity
+ * after the particle's own wall contact).
  */
 ADEM_HOT static void gather(adem_world *w, double dt, int kick, world_events *total)
 {
