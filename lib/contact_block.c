@@ -47,7 +47,8 @@
 typedef struct block {
   world_slot *slot[BLOCK];
   /* geometry in: separation d = x_j - x_i, its length, the overlap */
-  double d[3][BLOCK], dist[BLOCK], delta[BLOCK], r_i[BLOCK], r_j[BLOCK];
+  double d[3][BLOCK], dist2[BLOCK], reach[BLOCK], r_i[BLOCK], r_j[BLOCK];
+  double delta[BLOCK];          /* r_i + r_j - |d| */
   /* v_i - v_j, r_i Omega_i + r_j Omega_j, Omega_i - Omega_j */
   double dv[3][BLOCK], spin[3][BLOCK], omega_rel[3][BLOCK];
   /* the pair */
@@ -112,7 +113,9 @@ static void stage_normal(block *k, int nb, const adem_model *model,
   const double alpha_n = model->alpha_n;
   int b, c;
   for (b = 0; b < nb; b++) {
-    double inv_dist = 1.0 / k->dist[b], n[3], cr[3];
+    const double dist = sqrt(k->dist2[b]), inv_dist = 1.0 / dist;
+    double n[3], cr[3];
+    k->delta[b] = k->reach[b] - dist;
     for (c = 0; c < 3; c++)
       n[c] = k->d[c][b] * inv_dist;
     cr[0] = k->spin[1][b] * n[2] - k->spin[2][b] * n[1];
@@ -350,7 +353,7 @@ void world_eval_block(adem_world *w, long first, long last, double dt,
   for (q = first; q < last; q++) {
     world_slot *s = &w->slots[q];
     size_t i = s->i, j = s->j;
-    double d[3], dist2, dist, reach, delta;
+    double d[3], dist2, reach, limit;
     d[0] = periodic_min_image(w->x[0][j] - w->x[0][i], L_x);
     d[1] = periodic_min_image(w->x[1][j] - w->x[1][i], L_y);
     d[2] = w->x[2][j] - w->x[2][i];
@@ -365,14 +368,16 @@ void world_eval_block(adem_world *w, long first, long last, double dt,
       s->F_n = 0;
       continue;
     }
-    dist = sqrt(dist2);
-    if (!(dist > 0))
+    if (!(dist2 > 0))
       continue;   /* coincident centres: no normal; the instability check reports it */
-    delta = reach - dist;
-    if (!(delta <= (all != NULL ? limit_all
-                                : s->pair.w == 0 ? -INFINITY
-                                                 : half_range * s->pair.delta_c))) {
-      world_eval_pair(w, s, d, dist, dt, ev);   /* one at a time */
+    /* Deeper than the limit (overlap reach - dist > limit) goes one at a
+       time.  Decided on dist^2, so that the square root is taken in
+       stage_normal(), four lanes at a time; near the limit either path
+       gives the same result. */
+    limit = all != NULL ? limit_all
+                        : s->pair.w == 0 ? -INFINITY : half_range * s->pair.delta_c;
+    if (limit < reach && dist2 < (reach - limit) * (reach - limit)) {
+      world_eval_pair(w, s, d, sqrt(dist2), dt, ev);   /* one at a time */
       continue;
     }
     k.slot[nb] = s;
@@ -384,8 +389,8 @@ void world_eval_block(adem_world *w, long first, long last, double dt,
       k.delta_t[c][nb] = s->h.delta_t[c];
       k.xi[c][nb] = s->h.xi[c];
     }
-    k.dist[nb] = dist;
-    k.delta[nb] = delta;
+    k.dist2[nb] = dist2;
+    k.reach[nb] = reach;
     k.r_i[nb] = w->r[i];
     k.r_j[nb] = w->r[j];
     if (all == NULL)
