@@ -337,7 +337,6 @@ static void lane_store(const block *k, int b, double dt, world_events *ev)
 void world_eval_block(adem_world *w, long first, long last, double dt,
                       world_events *ev)
 {
-  const double L_x = w->def.L_x, L_y = w->def.L_y;
   const jkr_table_layout table = jkr_table_get_layout(w->table);
   /* A lane needs a JKR pair (w > 0) pressed less than half the table's
      range; when every pair is alike, one limit serves all. */
@@ -353,21 +352,9 @@ void world_eval_block(adem_world *w, long first, long last, double dt,
   for (q = first; q < last; q++) {
     world_slot *s = &w->slots[q];
     size_t i = s->i, j = s->j;
-    double d[3], dist2, reach, limit;
-    d[0] = periodic_min_image(w->x[0][j] - w->x[0][i], L_x);
-    d[1] = periodic_min_image(w->x[1][j] - w->x[1][i], L_y);
-    d[2] = w->x[2][j] - w->x[2][i];
-    dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    reach = w->r[i] + w->r[j];
-    if (!s->h.in_contact && dist2 > reach * reach) {
-      /* apart and not bonded: the common case of a loose list */
-      memset(s->F_i, 0, sizeof s->F_i);
-      memset(s->T_i, 0, sizeof s->T_i);
-      memset(s->T_j, 0, sizeof s->T_j);
-      s->delta = reach - sqrt(dist2);
-      s->F_n = 0;
-      continue;
-    }
+    double d[3], reach, limit, dist2 = world_slot_separation(w, s, d, &reach);
+    if (dist2 < 0)
+      continue;   /* apart and not bonded */
     if (!(dist2 > 0))
       continue;   /* coincident centres: no normal; the instability check reports it */
     /* Deeper than the limit (overlap reach - dist > limit) goes one at a

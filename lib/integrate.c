@@ -230,32 +230,16 @@ ADEM_HOT static void eval_pairs(adem_world *w, double dt, world_events *total)
   }
 #else
   long k, n_slots = (long)w->n_slots;
-  const double L_x = w->def.L_x, L_y = w->def.L_y;
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
     reduction(+ : made, broken, slips) if (n_slots >= MIN_PARALLEL_ITEMS)
 #endif
   for (k = 0; k < n_slots; k++) {
     world_slot *s = &w->slots[k];
-    size_t i = s->i, j = s->j;
-    double d[3], dist2, dist, reach;
+    double d[3], reach, dist, dist2 = world_slot_separation(w, s, d, &reach);
     world_events ev = { 0, 0, 0 };
-
-    /* d = x_j - x_i, to the image of j nearest to i */
-    d[0] = periodic_min_image(w->x[0][j] - w->x[0][i], L_x);
-    d[1] = periodic_min_image(w->x[1][j] - w->x[1][i], L_y);
-    d[2] = w->x[2][j] - w->x[2][i];
-    dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    /* Quick exit for the common case: apart and not bonded. */
-    reach = w->r[i] + w->r[j];
-    if (!s->h.in_contact && dist2 > reach * reach) {
-      memset(s->F_i, 0, sizeof s->F_i);
-      memset(s->T_i, 0, sizeof s->T_i);
-      memset(s->T_j, 0, sizeof s->T_j);
-      s->delta = reach - sqrt(dist2);
-      s->F_n = 0;
-      continue;
-    }
+    if (dist2 < 0)
+      continue;   /* apart and not bonded */
     dist = sqrt(dist2);
     if (!(dist > 0))
       continue;   /* coincident centres: no normal; the instability check reports it */

@@ -20,8 +20,12 @@
 #ifndef ADEM_WORLD_IMPL_H
 #define ADEM_WORLD_IMPL_H
 
+#include <math.h>
+#include <string.h>
+
 #include "adem/cells.h"
 #include "adem/world.h"
+#include "internal.h"
 
 /* Kinds of dissipation, the order of adem_world_energy's fields. */
 enum {
@@ -105,6 +109,33 @@ adem_status world_load(adem_world *w, void *reader, adem_error *err);
 typedef struct world_events {
   size_t made, broken, slips;
 } world_events;
+
+/*
+ * The contact loop's first look at pair slot s: d = x_j - x_i to the image
+ * of j nearest to i, and *reach = r_i + r_j.  Returns |d|^2, or -1 after
+ * the quick exit of the common case, a pair apart and not bonded (no
+ * force; its gap recorded in delta), which then needs nothing more.
+ */
+static inline double world_slot_separation(const adem_world *w, world_slot *s,
+                                           double d[3], double *reach)
+{
+  size_t i = s->i, j = s->j;
+  double dist2;
+  d[0] = periodic_min_image(w->x[0][j] - w->x[0][i], w->def.L_x);
+  d[1] = periodic_min_image(w->x[1][j] - w->x[1][i], w->def.L_y);
+  d[2] = w->x[2][j] - w->x[2][i];
+  dist2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  *reach = w->r[i] + w->r[j];
+  if (!s->h.in_contact && dist2 > *reach * *reach) {
+    memset(s->F_i, 0, sizeof s->F_i);
+    memset(s->T_i, 0, sizeof s->T_i);
+    memset(s->T_j, 0, sizeof s->T_j);
+    s->delta = *reach - sqrt(dist2);
+    s->F_n = 0;
+    return -1;
+  }
+  return dist2;
+}
 
 /*
  * integrate.c: evaluates slot s (a pair of spheres at separation d = x_j -
