@@ -1,8 +1,8 @@
 /*
- * blocked_state.c -- prints, for a table of small depositions, a digest of
- * the complete final state (adem_deposit_save(): every particle, force,
- * contact history and dissipation counter, byte for byte) and the energy
- * balance in hexadecimal floating point.  tests/test_blocked.sh builds it
+ * blocked_state.c -- prints, for a table of small depositions, the event
+ * counts, a digest of the final state (every particle's motion and force,
+ * every contact's overlap, force and history) and the energy balance,
+ * dissipation by kind included, in hexadecimal floating point.  tests/test_blocked.sh builds it
  * twice, against the library and against the library compiled with
  * -DADEM_NO_BLOCKS (one contact at a time), and wants the same lines.
  *
@@ -34,13 +34,51 @@ static const state_case cases[] = {
   { "Hertz pairs",     5, 40, 0.5, 0,    1e8,  0.3, 0.01,  0.9,  6e-4, 1e-5, ADEM_BREAK_DISPLACEMENT, 1 },
 };
 
-/* FNV-1a, 64 bits: a digest of the saved state. */
-static uint64_t fnv1a(const unsigned char *p, size_t n)
+/* FNV-1a, 64 bits, continued over n more bytes. */
+static uint64_t fnv1a(uint64_t h, const void *data, size_t n)
 {
-  uint64_t h = 14695981039346656037ULL;
+  const unsigned char *p = data;
   size_t k;
   for (k = 0; k < n; k++)
     h = (h ^ p[k]) * 1099511628211ULL;
+  return h;
+}
+
+/*
+ * A digest of the dynamic state, field by field: every particle's
+ * position, velocity, angular velocity, force and torque, and every
+ * contact's pair, overlap, normal force and history.  (Not the bytes of
+ * adem_deposit_save(): they include the padding inside structs, which
+ * holds whatever the allocator left there.)
+ */
+static uint64_t state_digest(const adem_world *w)
+{
+  adem_world_view v = adem_world_get_view(w);
+  size_t n_c = adem_world_get_contacts(w, NULL, 0), k;
+  adem_world_contact *cs = malloc((n_c + 1) * sizeof *cs);
+  uint64_t h = 14695981039346656037ULL;
+  int c;
+  for (c = 0; c < 3; c++) {
+    h = fnv1a(h, v.x[c], v.n * sizeof(double));
+    h = fnv1a(h, v.v[c], v.n * sizeof(double));
+    h = fnv1a(h, v.omega[c], v.n * sizeof(double));
+    h = fnv1a(h, v.force[c], v.n * sizeof(double));
+    h = fnv1a(h, v.torque[c], v.n * sizeof(double));
+  }
+  if (cs == NULL)
+    return 0;
+  adem_world_get_contacts(w, cs, n_c);
+  for (k = 0; k < n_c; k++) {
+    h = fnv1a(h, &cs[k].i, sizeof cs[k].i);
+    h = fnv1a(h, &cs[k].j, sizeof cs[k].j);
+    h = fnv1a(h, &cs[k].delta, sizeof cs[k].delta);
+    h = fnv1a(h, &cs[k].F_n, sizeof cs[k].F_n);
+    h = fnv1a(h, &cs[k].history.in_contact, sizeof cs[k].history.in_contact);
+    h = fnv1a(h, cs[k].history.delta_t, sizeof cs[k].history.delta_t);
+    h = fnv1a(h, cs[k].history.xi, sizeof cs[k].history.xi);
+    h = fnv1a(h, &cs[k].history.phi_t, sizeof cs[k].history.phi_t);
+  }
+  free(cs);
   return h;
 }
 
@@ -50,9 +88,10 @@ static int run(const state_case *c)
   adem_deposit_def d = adem_deposit_def_default();
   adem_deposit *dep;
   adem_error err;
+  const adem_world *w_end;
   adem_world_energy e;
-  void *data;
-  size_t size;
+  adem_world_stats stats;
+  uint64_t energy_digest = 14695981039346656037ULL;
   w.L_x = w.L_y = 10e-6;
   w.U0 = d.U0 = c->U0;
   w.model.w = c->w;
@@ -71,26 +110,31 @@ static int run(const state_case *c)
     fprintf(stderr, "%s: %s\n", c->name, err.message);
     return 1;
   }
-  while (adem_deposit_get_progress(dep).end == ADEM_DEPOSIT_RUNNING)
-    if (adem_deposit_advance(dep, 100000, &err)) {
+  /* The energy balance every 1000 steps, into a digest of its own: the
+     stored spring energies and the dissipation of each kind (all doubles,
+     no padding) as they evolve, not only where they end. */
+  while (adem_deposit_get_progress(dep).end == ADEM_DEPOSIT_RUNNING) {
+    if (adem_deposit_advance(dep, 1000, &err)) {
       fprintf(stderr, "%s: %s\n", c->name, err.message);
       adem_deposit_free(dep);
       return 1;
     }
-  if (adem_deposit_save(dep, &data, &size, &err)) {
-    fprintf(stderr, "%s: %s\n", c->name, err.message);
-    adem_deposit_free(dep);
-    return 1;
+    e = adem_world_get_energy(adem_deposit_world_const(dep));
+    energy_digest = fnv1a(energy_digest, &e, sizeof e);
   }
-  e = adem_world_get_energy(adem_deposit_world_const(dep));
-  printf("%s: %lu steps, state %zu bytes, digest %016llx\n", c->name,
-         (unsigned long)adem_world_steps(adem_deposit_world_const(dep)),
-         size, (unsigned long long)fnv1a(data, size));
+  w_end = adem_deposit_world_const(dep);
+  e = adem_world_get_energy(w_end);
+  stats = adem_world_get_stats(w_end);
+  printf("%s: %lu steps, %lu contacts made, %lu broken, %lu slips, digest %016llx\n",
+         c->name, (unsigned long)adem_world_steps(w_end), (unsigned long)stats.made,
+         (unsigned long)stats.broken, (unsigned long)stats.slips,
+         (unsigned long long)state_digest(w_end));
+  printf("  energy every 1000 steps: digest %016llx\n",
+         (unsigned long long)energy_digest);
   printf("  energy %a %a %a %a %a\n  dissipated %a %a %a %a %a\n",
          e.kinetic_trans, e.kinetic_rot, e.potential, e.elastic_normal,
          e.elastic_tangential, e.dissipated_damping, e.dissipated_sliding,
          e.dissipated_rolling, e.dissipated_twisting, e.dissipated_make_break);
-  free(data);
   adem_deposit_free(dep);
   return 0;
 }

@@ -2,8 +2,9 @@
 # test_blocked.sh -- the blocked contact loop (lib/contact_block.c) gives
 # the same results, bit for bit, as the loop over one contact at a time
 # that it stands in for.  blocked_state (tests/blocked_state.c) runs a
-# table of small depositions and prints a digest of each final state and
-# its energy balance; it is built twice, against the library and against
+# table of small depositions and prints their event counts, a digest of
+# each final state, a digest of the energy balance every 1000 steps, and
+# the final balance; it is built twice, against the library and against
 # the library compiled with -DADEM_NO_BLOCKS (tests/meson.build), and the
 # two must print the same lines.
 # Usage: test_blocked.sh BLOCKED_STATE BLOCKED_STATE_REF
