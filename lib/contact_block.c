@@ -28,8 +28,9 @@
  *
  * Lanes are only the common case: a JKR pair (w > 0) within the table's
  * range.  A Hertz pair (w = 0) or one pressed beyond half the table's range
- * goes through the one-contact path, as do the rare events that need an
- * energy integral (a contact made or broken: adem_jkr_energy()).
+ * goes through the one-contact path; the rare events that need an energy
+ * integral (a contact made or broken: adem_jkr_energy()) are done lane by
+ * lane when the results are stored (lane_store()).
  */
 #include <math.h>
 #include <string.h>

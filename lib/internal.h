@@ -93,7 +93,6 @@ typedef struct jkr_table_layout {
   const double *coef;   /* 8 Horner coefficients per interval */
   double u_first;       /* u of knot 0 */
   double inv_h;         /* 1 / knot spacing in u */
-  double u_max;         /* u of the last physical knot */
   int k_last;           /* index of the last interval */
   double d_max;         /* the largest tabulated d = delta / delta_C */
 } jkr_table_layout;

@@ -552,7 +552,6 @@ jkr_table_layout jkr_table_get_layout(const adem_jkr_table *table)
   l.coef = table->coef;
   l.u_first = table->u_first;
   l.inv_h = table->inv_h;
-  l.u_max = table->u_max;
   l.k_last = (int)(table->n_all - 2);   /* n <= 10^7 */
   l.d_max = table->info.d_max;
   return l;
