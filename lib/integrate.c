@@ -177,12 +177,42 @@ static void eval_slot(const adem_world *w, world_slot *s,
    do not depend on it, since no loop's result depends on the threads. */
 #define MIN_PARALLEL_ITEMS 64
 
-#ifdef _OPENMP
-static int n_threads(const adem_world *w)
+/*
+ * How many threads a loop over n items runs on.  One means no parallel
+ * region at all, not a region of one thread: libgomp allocates, sets up
+ * and frees a team for every region it enters, even with if(0) or one
+ * thread (a futex system call and a malloc()/free() each time: measured
+ * at three system calls a step, and a fifth of the run time of a small
+ * deposition on one thread).
+ */
+static int loop_threads(const adem_world *w, long n)
 {
-  return w->def.threads > 0 ? w->def.threads : omp_get_max_threads();
-}
+#ifdef _OPENMP
+  int t = w->def.threads > 0 ? w->def.threads : omp_get_max_threads();
+  return n >= MIN_PARALLEL_ITEMS ? t : 1;
+#else
+  (void)w;
+  (void)n;
+  return 1;
 #endif
+}
+
+/*
+ * The share [*lo, *hi) of n items that the calling thread takes inside a
+ * parallel region (all of them outside one): contiguous, as a static
+ * schedule would give.
+ */
+static void thread_range(long n, long *lo, long *hi)
+{
+#ifdef _OPENMP
+  long t = omp_get_thread_num(), n_t = omp_get_num_threads();
+#else
+  long t = 0, n_t = 1;
+#endif
+  long chunk = n / n_t, extra = n % n_t;
+  *lo = t * chunk + (t < extra ? t : extra);
+  *hi = *lo + chunk + (t < extra ? 1 : 0);
+}
 
 void world_eval_pair(const adem_world *w, world_slot *s, const double d[3],
                      double dist, double dt, world_events *ev)
@@ -210,66 +240,66 @@ void world_eval_pair(const adem_world *w, world_slot *s, const double d[3],
  * reference that the blocked loop is tested against (tests/meson.build),
  * with the same results to the last bit.
  */
-ADEM_HOT static void eval_pairs(adem_world *w, double dt, world_events *total)
+/* Items [lo, hi) of the contact loop (blocks, or slots with
+   -DADEM_NO_BLOCKS), events added into *ev. */
+static inline void eval_range(adem_world *w, long lo, long hi, double dt,
+                              world_events *ev)
 {
-  size_t made = 0, broken = 0, slips = 0;
 #ifndef ADEM_NO_BLOCKS
-  long q, n_blocks = ((long)w->n_slots + BLOCK - 1) / BLOCK;
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
-    reduction(+ : made, broken, slips) if (n_blocks * BLOCK >= MIN_PARALLEL_ITEMS)
-#endif
-  for (q = 0; q < n_blocks; q++) {
-    world_events ev = { 0, 0, 0 };
+  long q;
+  for (q = lo; q < hi; q++) {
     long last = (q + 1) * BLOCK;
     world_eval_block(w, q * BLOCK, last < (long)w->n_slots ? last : (long)w->n_slots,
-                     dt, &ev);
-    made += ev.made;
-    broken += ev.broken;
-    slips += ev.slips;
+                     dt, ev);
   }
 #else
-  long k, n_slots = (long)w->n_slots;
-#ifdef _OPENMP
-#pragma omp parallel for schedule(static) num_threads(n_threads(w)) \
-    reduction(+ : made, broken, slips) if (n_slots >= MIN_PARALLEL_ITEMS)
-#endif
-  for (k = 0; k < n_slots; k++) {
+  long k;
+  for (k = lo; k < hi; k++) {
     world_slot *s = &w->slots[k];
     double d[3], reach, dist, dist2 = world_slot_separation(w, s, d, &reach);
-    world_events ev = { 0, 0, 0 };
     if (dist2 < 0)
       continue;   /* apart and not bonded */
     dist = sqrt(dist2);
     if (!(dist > 0))
       continue;   /* coincident centres: no normal; the instability check reports it */
-    world_eval_pair(w, s, d, dist, dt, &ev);
-    made += ev.made;
-    broken += ev.broken;
-    slips += ev.slips;
+    world_eval_pair(w, s, d, dist, dt, ev);
   }
 #endif
-  total->made += made;
-  total->broken += broken;
-  total->slips += slips;
 }
 
-/*
- * The share [*lo, *hi) of n items that the calling thread takes inside a
- * parallel region (all of them outside one): contiguous, as a static
- * schedule would give.
- */
-static void thread_range(long n, long *lo, long *hi)
+ADEM_HOT static void eval_pairs(adem_world *w, double dt, world_events *total)
 {
-#ifdef _OPENMP
-  long t = omp_get_thread_num(), n_t = omp_get_num_threads();
+#ifndef ADEM_NO_BLOCKS
+  const long n_items = ((long)w->n_slots + BLOCK - 1) / BLOCK;
+  const int threads = loop_threads(w, n_items * BLOCK);
 #else
-  long t = 0, n_t = 1;
+  const long n_items = (long)w->n_slots;
+  const int threads = loop_threads(w, n_items);
 #endif
-  long chunk = n / n_t, extra = n % n_t;
-  *lo = t * chunk + (t < extra ? t : extra);
-  *hi = *lo + chunk + (t < extra ? 1 : 0);
+  if (threads == 1) {
+    eval_range(w, 0, n_items, dt, total);
+    return;
+  }
+#ifdef _OPENMP
+  {
+    size_t made = 0, broken = 0, slips = 0;
+#pragma omp parallel num_threads(threads) reduction(+ : made, broken, slips)
+    {
+      world_events ev = { 0, 0, 0 };
+      long lo, hi;
+      thread_range(n_items, &lo, &hi);
+      eval_range(w, lo, hi, dt, &ev);
+      made += ev.made;
+      broken += ev.broken;
+      slips += ev.slips;
+    }
+    total->made += made;
+    total->broken += broken;
+    total->slips += slips;
+  }
+#endif
 }
+
 
 /*
  * v += F (1/m) dt/2 on items [lo, hi): a half kick of one component.
@@ -301,20 +331,13 @@ static void kick_range(adem_world *w, double half_dt, long lo, long hi)
  * whose forces it has just summed (nothing in step 5 reads a velocity
  * after the particle's own wall contact).
  */
-ADEM_HOT static void gather(adem_world *w, double dt, int kick, world_events *total)
+/* gather() on particles [lo, hi), events added into *ev. */
+static inline void gather_range(adem_world *w, double dt, int kick, long lo, long hi,
+                                world_events *ev)
 {
-  size_t made = 0, broken = 0, slips = 0;
-  const double half_dt = 0.5 * dt;
-  long n = (long)w->n;
   const world_slot *slots = w->slots;
   const size_t *csr_start = w->csr_start, *csr_entry = w->csr_entry;
-#ifdef _OPENMP
-#pragma omp parallel num_threads(n_threads(w)) reduction(+ : made, broken, slips) \
-    if (n >= MIN_PARALLEL_ITEMS)
-#endif
-  {
-  long p, lo, hi;
-  thread_range(n, &lo, &hi);
+  long p;
   for (p = lo; p < hi; p++) {
     double F[3] = { 0, 0, 0 }, T[3] = { 0, 0, 0 };
     size_t e;
@@ -341,17 +364,13 @@ ADEM_HOT static void gather(adem_world *w, double dt, int kick, world_events *to
       if (s->h.in_contact || gap <= 0) {
         adem_contact_geom g;
         double x[3], v[3], om[3];
-        world_events ev = { 0, 0, 0 };
         for (c = 0; c < 3; c++) {
           x[c] = w->x[c][p];
           v[c] = w->v[c][p];
           om[c] = w->omega[c][p];
         }
         adem_contact_geom_wall(x, v, om, w->r[p], w->def.z_wall, &g);
-        eval_slot(w, s, &g, dt, &ev);
-        made += ev.made;
-        broken += ev.broken;
-        slips += ev.slips;
+        eval_slot(w, s, &g, dt, ev);
         for (c = 0; c < 3; c++) {
           F[c] += s->F_i[c];
           T[c] += s->T_i[c];
@@ -367,11 +386,35 @@ ADEM_HOT static void gather(adem_world *w, double dt, int kick, world_events *to
     }
   }
   if (kick)
-    kick_range(w, half_dt, lo, hi);
+    kick_range(w, 0.5 * dt, lo, hi);
+}
+
+ADEM_HOT static void gather(adem_world *w, double dt, int kick, world_events *total)
+{
+  const long n = (long)w->n;
+  const int threads = loop_threads(w, n);
+  if (threads == 1) {
+    gather_range(w, dt, kick, 0, n, total);
+    return;
   }
-  total->made += made;
-  total->broken += broken;
-  total->slips += slips;
+#ifdef _OPENMP
+  {
+    size_t made = 0, broken = 0, slips = 0;
+#pragma omp parallel num_threads(threads) reduction(+ : made, broken, slips)
+    {
+      world_events ev = { 0, 0, 0 };
+      long lo, hi;
+      thread_range(n, &lo, &hi);
+      gather_range(w, dt, kick, lo, hi, &ev);
+      made += ev.made;
+      broken += ev.broken;
+      slips += ev.slips;
+    }
+    total->made += made;
+    total->broken += broken;
+    total->slips += slips;
+  }
+#endif
 }
 
 /*
@@ -436,22 +479,30 @@ static inline void drift(double *restrict x, const double *restrict v, double dt
  * the drift with the new velocity, each thread on its own share of the
  * particles, as loops over one array each that the compiler vectorises.
  */
+static inline void kick_drift_range(adem_world *w, double dt, long lo, long hi)
+{
+  kick_range(w, 0.5 * dt, lo, hi);
+  drift(w->x[0], w->v[0], dt, w->def.L_x, lo, hi);
+  drift(w->x[1], w->v[1], dt, w->def.L_y, lo, hi);
+  drift(w->x[2], w->v[2], dt, 0, lo, hi);
+}
+
 ADEM_HOT static void kick_drift(adem_world *w, double dt)
 {
-  long n = (long)w->n;
-  const double half_dt = 0.5 * dt;
-  const double L_x = w->def.L_x, L_y = w->def.L_y;
+  const long n = (long)w->n;
+  const int threads = loop_threads(w, n);
+  if (threads == 1) {
+    kick_drift_range(w, dt, 0, n);
+    return;
+  }
 #ifdef _OPENMP
-#pragma omp parallel num_threads(n_threads(w)) if (n >= MIN_PARALLEL_ITEMS)
-#endif
+#pragma omp parallel num_threads(threads)
   {
     long lo, hi;
     thread_range(n, &lo, &hi);
-    kick_range(w, half_dt, lo, hi);
-    drift(w->x[0], w->v[0], dt, L_x, lo, hi);
-    drift(w->x[1], w->v[1], dt, L_y, lo, hi);
-    drift(w->x[2], w->v[2], dt, 0, lo, hi);
+    kick_drift_range(w, dt, lo, hi);
   }
+#endif
 }
 /* [/doc:kick-drift] */
 
