@@ -303,9 +303,13 @@ static void lane_store(const block *k, int b, double dt, world_events *ev)
       ev->made++;
     }
     s->diss[DISS_DAMPING] += k->power[b] * dt;
-    s->diss[DISS_SLIDING] += k->E_slip_s[b];
-    s->diss[DISS_ROLLING] += k->E_slip_r[b];
-    s->diss[DISS_TWISTING] += k->E_slip_t[b];
+    /* Without a slip the losses are +0, and adding +0 to a sum that
+       started at +0 never changes it: skipped (2 % of lanes slip). */
+    if (k->slipped[b]) {
+      s->diss[DISS_SLIDING] += k->E_slip_s[b];
+      s->diss[DISS_ROLLING] += k->E_slip_r[b];
+      s->diss[DISS_TWISTING] += k->E_slip_t[b];
+    }
     s->E_springs = k->E_spring_s[b] + k->E_spring_r[b] + k->E_spring_t[b];
     ev->slips += (size_t)k->slipped[b];
     for (c = 0; c < 3; c++) {

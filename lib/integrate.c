@@ -248,9 +248,14 @@ static inline void eval_range(adem_world *w, long lo, long hi, double dt,
 #ifndef ADEM_NO_BLOCKS
   long q;
   for (q = lo; q < hi; q++) {
+    /* counted here, where they can stay in registers */
+    world_events block_ev = { 0, 0, 0 };
     long last = (q + 1) * BLOCK;
     world_eval_block(w, q * BLOCK, last < (long)w->n_slots ? last : (long)w->n_slots,
-                     dt, ev);
+                     dt, &block_ev);
+    ev->made += block_ev.made;
+    ev->broken += block_ev.broken;
+    ev->slips += block_ev.slips;
   }
 #else
   long k;
