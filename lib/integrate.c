@@ -12,10 +12,12 @@
  *              adds its wall contact and gravity            (parallel over particles)
  *   6. kick    v += F dt/(2m),  Omega += T dt/(2I)
  *
- * Steps 1 and 2 share one parallel region, and so do 5 and 6: each
- * thread kicks and drifts (or sums and kicks) its own share of the
- * particles, with one fork and join instead of two.  Step 4 goes a block
- * of slots at a time through contact_block.c.
+ * On several threads a whole adem_integrate_run() is one parallel region
+ * (run_threaded()), with barriers between the steps that read what other
+ * threads wrote; each thread kicks, drifts, sums and kicks again its own
+ * share of the particles.  On one thread no parallel region is entered at
+ * all (loop_threads()).  Step 4 goes a block of slots at a time through
+ * contact_block.c.
  *
  * Steps 4 and 5 are what makes the result independent of the number of
  * threads: in 4 every slot writes only itself; in 5 every particle writes
@@ -272,15 +274,20 @@ static inline void eval_range(adem_world *w, long lo, long hi, double dt,
 #endif
 }
 
-ADEM_HOT static void eval_pairs(adem_world *w, double dt, world_events *total)
+/* How many items eval_range() has: blocks, or slots with -DADEM_NO_BLOCKS. */
+static long eval_items(const adem_world *w)
 {
 #ifndef ADEM_NO_BLOCKS
-  const long n_items = ((long)w->n_slots + BLOCK - 1) / BLOCK;
-  const int threads = loop_threads(w, n_items * BLOCK);
+  return ((long)w->n_slots + BLOCK - 1) / BLOCK;
 #else
-  const long n_items = (long)w->n_slots;
-  const int threads = loop_threads(w, n_items);
+  return (long)w->n_slots;
 #endif
+}
+
+ADEM_HOT static void eval_pairs(adem_world *w, double dt, world_events *total)
+{
+  const long n_items = eval_items(w);
+  const int threads = loop_threads(w, (long)w->n_slots);
   if (threads == 1) {
     eval_range(w, 0, n_items, dt, total);
     return;
@@ -422,6 +429,36 @@ ADEM_HOT static void gather(adem_world *w, double dt, int kick, world_events *to
 #endif
 }
 
+/* Keeps the neighbour search out of the flattened (ADEM_HOT) loops. */
+#if defined(__GNUC__)
+#define ADEM_NOINLINE __attribute__((noinline))
+#else
+#define ADEM_NOINLINE
+#endif
+
+/* Step 3: rebuilds the pair list if some particle moved too far.  Serial. */
+ADEM_NOINLINE static adem_status rebuild_if_needed(adem_world *w, adem_error *err)
+{
+  adem_status status;
+  if (!w->need_rebuild &&
+      !adem_cells_needs_rebuild(w->cells, w->n, w->x[0], w->x[1], w->x[2]))
+    return ADEM_OK;
+  if ((status = world_rebuild(w, err))) {
+    /* Positions the neighbour search refuses (not finite, through the
+       wall) can only come from a step that did not resolve a contact. */
+    if (status == ADEM_EINVAL && err != NULL) {
+      char detail[ADEM_ERROR_MESSAGE_SIZE];
+      memcpy(detail, err->message, sizeof detail);
+      return adem_error_set(err, ADEM_EUNSTABLE, "unstable at step %lu: %.150s; "
+                            "the time step dt = %g s is likely too large for "
+                            "these parameters", (unsigned long)w->steps, detail,
+                            w->def.dt);
+    }
+    return status == ADEM_EINVAL ? ADEM_EUNSTABLE : status;
+  }
+  return ADEM_OK;
+}
+
 /*
  * Steps 3-5 (and 6 if kick is set: see gather()).  dt = 0 evaluates the
  * forces of the current state without advancing any history.
@@ -430,23 +467,9 @@ static adem_status compute_forces(adem_world *w, double dt, int kick,
                                   adem_error *err)
 {
   world_events ev = { 0, 0, 0 };
-  adem_status status;
-  if (w->need_rebuild ||
-      adem_cells_needs_rebuild(w->cells, w->n, w->x[0], w->x[1], w->x[2])) {
-    if ((status = world_rebuild(w, err))) {
-      /* Positions the neighbour search refuses (not finite, through the
-         wall) can only come from a step that did not resolve a contact. */
-      if (status == ADEM_EINVAL && err != NULL) {
-        char detail[ADEM_ERROR_MESSAGE_SIZE];
-        memcpy(detail, err->message, sizeof detail);
-        return adem_error_set(err, ADEM_EUNSTABLE, "unstable at step %lu: %.150s; "
-                              "the time step dt = %g s is likely too large for "
-                              "these parameters", (unsigned long)w->steps, detail,
-                              w->def.dt);
-      }
-      return status == ADEM_EINVAL ? ADEM_EUNSTABLE : status;
-    }
-  }
+  adem_status status = rebuild_if_needed(w, err);
+  if (status)
+    return status;
   eval_pairs(w, dt, &ev);
   gather(w, dt, kick, &ev);
   w->stats.made += ev.made;
@@ -511,6 +534,65 @@ ADEM_HOT static void kick_drift(adem_world *w, double dt)
 }
 /* [/doc:kick-drift] */
 
+#ifdef _OPENMP
+/* [doc:run-threaded] */
+/*
+ * adem_integrate_run()'s steps on several threads, the whole run one
+ * parallel region: the same steps as the loop there, each thread on its
+ * share of the particles (kick, drift, gather, kick) and of the pair list
+ * (forces), with a barrier wherever a thread reads what another wrote --
+ * after the drift (the rebuild test and the forces read every position)
+ * and after the forces (a particle sums slots that other threads
+ * evaluated).  The next step's kick needs none: a thread kicks the
+ * particles whose forces it has just summed.  The rebuild runs on one
+ * thread, whose status every thread reads after the barrier that ends it,
+ * so that all leave the loop together.  A parallel region per loop
+ * instead costs a fork and a join each, three a step, and on this
+ * project's two-core virtual machine two threads then ran a deposition
+ * slower than one.
+ */
+ADEM_HOT static adem_status run_threaded(adem_world *w, size_t n_steps, int threads,
+                                         adem_error *err)
+{
+  const double dt = w->def.dt;
+  const long n = (long)w->n;
+  adem_status status = ADEM_OK;
+  size_t made = 0, broken = 0, slips = 0;
+#pragma omp parallel num_threads(threads) reduction(+ : made, broken, slips)
+  {
+    world_events ev = { 0, 0, 0 };
+    long lo, hi, b_lo, b_hi;
+    size_t step;
+    thread_range(n, &lo, &hi);
+    for (step = 0; step < n_steps; step++) {
+      kick_drift_range(w, dt, lo, hi);            /* steps 1, 2 */
+#pragma omp barrier
+#pragma omp single
+      status = rebuild_if_needed(w, err);         /* step 3 */
+      if (status != ADEM_OK)
+        break;   /* every thread, at the same step */
+      thread_range(eval_items(w), &b_lo, &b_hi);
+      eval_range(w, b_lo, b_hi, dt, &ev);         /* step 4 */
+#pragma omp barrier
+      gather_range(w, dt, 1, lo, hi, &ev);        /* steps 5, 6 */
+#pragma omp master
+      {
+        w->steps++;
+        w->time = (double)w->steps * dt;
+      }
+    }
+    made += ev.made;
+    broken += ev.broken;
+    slips += ev.slips;
+  }
+  w->stats.made += made;
+  w->stats.broken += broken;
+  w->stats.slips += slips;
+  return status != ADEM_OK ? status : adem_error_clear(err);
+}
+/* [/doc:run-threaded] */
+#endif
+
 adem_status adem_integrate_run(adem_world *world, size_t n_steps, adem_error *err)
 {
   adem_world *w = world;
@@ -529,6 +611,10 @@ adem_status adem_integrate_run(adem_world *world, size_t n_steps, adem_error *er
   } else if (w->need_rebuild && (status = world_rebuild(w, err))) {
     return status;
   }
+#ifdef _OPENMP
+  if (n_steps > 0 && loop_threads(w, (long)w->n) > 1)
+    return run_threaded(w, n_steps, loop_threads(w, (long)w->n), err);
+#endif
   /* [doc:step-loop] */
   for (step = 0; step < n_steps; step++) {
     kick_drift(w, dt);                    /* steps 1, 2 */
