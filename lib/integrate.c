@@ -183,9 +183,9 @@ static void eval_slot(const adem_world *w, world_slot *s,
  * How many threads a loop over n items runs on.  One means no parallel
  * region at all, not a region of one thread: libgomp allocates, sets up
  * and frees a team for every region it enters, even with if(0) or one
- * thread (a futex system call and a malloc()/free() each time: measured
- * at three system calls a step, and a fifth of the run time of a small
- * deposition on one thread).
+ * thread (a futex system call and heap work each time: measured at three
+ * system calls a step, and, with malloc_consolidate(), a fifth of the
+ * samples of perf on a deposition of N = 100 on one thread).
  */
 static int loop_threads(const adem_world *w, long n)
 {
