@@ -16,7 +16,7 @@
  * (run_threaded()), with barriers between the steps that read what other
  * threads wrote; each thread kicks, drifts, sums and kicks again its own
  * share of the particles.  On one thread no parallel region is entered at
- * all (loop_threads()).  Step 4 goes a block of slots at a time through
+ * all (run_threads()).  Step 4 goes a block of slots at a time through
  * contact_block.c.
  *
  * Steps 4 and 5 are what makes the result independent of the number of
@@ -174,27 +174,28 @@ static void eval_slot(const adem_world *w, world_slot *s,
 /* Forces                                                           */
 /* ---------------------------------------------------------------- */
 
-/* Loops shorter than this run on one thread: below it a parallel region
-   costs more than it saves [decided here, measured on 2 cores].  Results
-   do not depend on it, since no loop's result depends on the threads. */
+/* Worlds of fewer particles than this step on one thread: below it the
+   barriers of a parallel run cost more than they save [decided here,
+   measured on 2 cores].  Results do not depend on it, since nothing's
+   result depends on the threads. */
 #define MIN_PARALLEL_ITEMS 64
 
 /*
- * How many threads a loop over n items runs on.  One means no parallel
- * region at all, not a region of one thread: libgomp allocates, sets up
- * and frees a team for every region it enters, even with if(0) or one
- * thread (a futex system call and heap work each time: measured at three
- * system calls a step, and, with malloc_consolidate(), a fifth of the
- * samples of perf on a deposition of N = 100 on one thread).
+ * How many threads adem_integrate_run() steps world w on.  One means no
+ * parallel region at all, not a region of one thread: libgomp allocates,
+ * sets up and frees a team for every region it enters, even with if(0) or
+ * one thread (a futex system call and heap work each time: when each loop
+ * of a step was its own region, measured at three system calls a step,
+ * and, with malloc_consolidate(), a fifth of the samples of perf on a
+ * deposition of N = 100 on one thread).
  */
-static int loop_threads(const adem_world *w, long n)
+static int run_threads(const adem_world *w)
 {
 #ifdef _OPENMP
   int t = w->def.threads > 0 ? w->def.threads : omp_get_max_threads();
-  return n >= MIN_PARALLEL_ITEMS ? t : 1;
+  return w->n >= MIN_PARALLEL_ITEMS ? t : 1;
 #else
   (void)w;
-  (void)n;
   return 1;
 #endif
 }
@@ -284,32 +285,10 @@ static long eval_items(const adem_world *w)
 #endif
 }
 
+/* Step 4 on one thread (run_threaded() shares it out on several). */
 ADEM_HOT static void eval_pairs(adem_world *w, double dt, world_events *total)
 {
-  const long n_items = eval_items(w);
-  const int threads = loop_threads(w, (long)w->n_slots);
-  if (threads == 1) {
-    eval_range(w, 0, n_items, dt, total);
-    return;
-  }
-#ifdef _OPENMP
-  {
-    size_t made = 0, broken = 0, slips = 0;
-#pragma omp parallel num_threads(threads) reduction(+ : made, broken, slips)
-    {
-      world_events ev = { 0, 0, 0 };
-      long lo, hi;
-      thread_range(n_items, &lo, &hi);
-      eval_range(w, lo, hi, dt, &ev);
-      made += ev.made;
-      broken += ev.broken;
-      slips += ev.slips;
-    }
-    total->made += made;
-    total->broken += broken;
-    total->slips += slips;
-  }
-#endif
+  eval_range(w, 0, eval_items(w), dt, total);
 }
 
 
@@ -401,32 +380,10 @@ static inline void gather_range(adem_world *w, double dt, int kick, long lo, lon
     kick_range(w, 0.5 * dt, lo, hi);
 }
 
+/* Steps 5 (and 6) on one thread. */
 ADEM_HOT static void gather(adem_world *w, double dt, int kick, world_events *total)
 {
-  const long n = (long)w->n;
-  const int threads = loop_threads(w, n);
-  if (threads == 1) {
-    gather_range(w, dt, kick, 0, n, total);
-    return;
-  }
-#ifdef _OPENMP
-  {
-    size_t made = 0, broken = 0, slips = 0;
-#pragma omp parallel num_threads(threads) reduction(+ : made, broken, slips)
-    {
-      world_events ev = { 0, 0, 0 };
-      long lo, hi;
-      thread_range(n, &lo, &hi);
-      gather_range(w, dt, kick, lo, hi, &ev);
-      made += ev.made;
-      broken += ev.broken;
-      slips += ev.slips;
-    }
-    total->made += made;
-    total->broken += broken;
-    total->slips += slips;
-  }
-#endif
+  gather_range(w, dt, kick, 0, (long)w->n, total);
 }
 
 /* Keeps the neighbour search out of the flattened (ADEM_HOT) loops. */
@@ -515,22 +472,10 @@ static inline void kick_drift_range(adem_world *w, double dt, long lo, long hi)
   drift(w->x[2], w->v[2], dt, 0, lo, hi);
 }
 
+/* Steps 1 and 2 on one thread. */
 ADEM_HOT static void kick_drift(adem_world *w, double dt)
 {
-  const long n = (long)w->n;
-  const int threads = loop_threads(w, n);
-  if (threads == 1) {
-    kick_drift_range(w, dt, 0, n);
-    return;
-  }
-#ifdef _OPENMP
-#pragma omp parallel num_threads(threads)
-  {
-    long lo, hi;
-    thread_range(n, &lo, &hi);
-    kick_drift_range(w, dt, lo, hi);
-  }
-#endif
+  kick_drift_range(w, dt, 0, (long)w->n);
 }
 /* [/doc:kick-drift] */
 
@@ -612,8 +557,8 @@ adem_status adem_integrate_run(adem_world *world, size_t n_steps, adem_error *er
     return status;
   }
 #ifdef _OPENMP
-  if (n_steps > 0 && loop_threads(w, (long)w->n) > 1)
-    return run_threaded(w, n_steps, loop_threads(w, (long)w->n), err);
+  if (n_steps > 0 && run_threads(w) > 1)
+    return run_threaded(w, n_steps, run_threads(w), err);
 #endif
   /* [doc:step-loop] */
   for (step = 0; step < n_steps; step++) {
