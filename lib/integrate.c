@@ -235,16 +235,15 @@ void world_eval_pair(const adem_world *w, world_slot *s, const double d[3],
 }
 
 /*
- * Step 4: every pair slot.  dt = 0 evaluates without advancing histories.
+ * Step 4 on items [lo, hi) of the pair list, events added into *ev.
+ * dt = 0 evaluates without advancing histories.
  *
  * The slots go BLOCK at a time through contact_block.c, which runs the
- * laws on several contacts at once.  Built with -DADEM_NO_BLOCKS, the
- * library runs instead the loop below on one slot at a time: the
- * reference that the blocked loop is tested against (tests/meson.build),
- * with the same results to the last bit.
+ * laws on several contacts at once; an item is a block.  Built with
+ * -DADEM_NO_BLOCKS, the library runs instead the loop below on one slot
+ * (item) at a time: the reference that the blocked loop is tested against
+ * (tests/meson.build), with the same results to the last bit.
  */
-/* Items [lo, hi) of the contact loop (blocks, or slots with
-   -DADEM_NO_BLOCKS), events added into *ev. */
 static inline void eval_range(adem_world *w, long lo, long hi, double dt,
                               world_events *ev)
 {
@@ -291,7 +290,6 @@ ADEM_HOT static void eval_pairs(adem_world *w, double dt, world_events *total)
   eval_range(w, 0, eval_items(w), dt, total);
 }
 
-
 /*
  * v += F (1/m) dt/2 on items [lo, hi): a half kick of one component.
  * Separate arrays that the compiler may assume apart (restrict), so that
@@ -317,12 +315,11 @@ static void kick_range(adem_world *w, double half_dt, long lo, long hi)
 }
 
 /*
- * Step 5: per particle, sum its slots in order, add wall and gravity; then,
- * if kick is set, step 6 on the same thread's share of the particles,
- * whose forces it has just summed (nothing in step 5 reads a velocity
- * after the particle's own wall contact).
+ * Step 5 on particles [lo, hi), events added into *ev: per particle, sum
+ * its slots in order, add wall and gravity; then, if kick is set, step 6
+ * on the same particles, whose forces it has just summed (nothing in step
+ * 5 reads a velocity after the particle's own wall contact).
  */
-/* gather() on particles [lo, hi), events added into *ev. */
 static inline void gather_range(adem_world *w, double dt, int kick, long lo, long hi,
                                 world_events *ev)
 {
@@ -460,9 +457,9 @@ static inline void drift(double *restrict x, const double *restrict v, double dt
 }
 
 /*
- * Steps 1 and 2: half a kick with the forces of the last evaluation, then
- * the drift with the new velocity, each thread on its own share of the
- * particles, as loops over one array each that the compiler vectorises.
+ * Steps 1 and 2 on particles [lo, hi): half a kick with the forces of the
+ * last evaluation, then the drift with the new velocity, as loops over one
+ * array each that the compiler vectorises.
  */
 static inline void kick_drift_range(adem_world *w, double dt, long lo, long hi)
 {
