@@ -5,8 +5,8 @@
  * next moment something has to be decided, which is the earliest of
  *
  *   - the next release time (releases are at k * release_interval),
- *   - the next bookkeeping check (every CHECK_STEPS steps: re-releases,
- *     the bed's top and z_in, the rest criteria),
+ *   - the next bookkeeping check (every CHECK_STEPS steps: the rebound
+ *     rule, the bed's top and z_in, the rest criteria),
  *   - the caller's step budget,
  *
  * so that the time-step loop itself (integrate.c) knows nothing of the
@@ -15,8 +15,9 @@
  * far below every time scale of the protocol (release interval 3.2 us,
  * rest window 15 us).
  *
- * Invariant: every sphere released is in the world; released <= N; the
- * world's particle i is the i-th release.
+ * Invariant: released <= N; every sphere released is in the world, in the
+ * order of release, except the `left` that the rebound rule removed
+ * (world n = released - left).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -76,8 +77,24 @@ adem_deposit_def adem_deposit_def_default(void)
   d.rest_window = 0;           /* 100 T_osc */
   d.rest_energy_fraction = 1e-6;
   d.time_limit = 0;
+  d.rebound = ADEM_REBOUND_REMOVE;
   d.seed = 1;
   return d;
+}
+
+const char *adem_rebound_name(adem_rebound rule)
+{
+  switch (rule) {
+  case ADEM_REBOUND_REMOVE:    return "remove";
+  case ADEM_REBOUND_RERELEASE: return "rerelease";
+  case ADEM_REBOUND_LID:       return "lid";
+  }
+  return NULL;
+}
+
+int adem_deposit_end_is_packing(adem_deposit_end end)
+{
+  return end == ADEM_DEPOSIT_AT_REST_QUIET || end == ADEM_DEPOSIT_AT_REST_ENERGY;
 }
 
 const char *adem_deposit_end_name(adem_deposit_end end)
@@ -150,6 +167,11 @@ adem_status adem_deposit_def_validate(const adem_deposit_def *def,
   if (!nonneg_finite(def->time_limit))
     return adem_error_set(err, ADEM_EINVAL, "time_limit = %g is out of range: it "
                           "must be > 0 s (or 0: the default) and finite", def->time_limit);
+  if (adem_rebound_name(def->rebound) == NULL)
+    return adem_error_set(err, ADEM_EINVAL, "rebound = %d is out of range: the "
+                          "rebound rule must be ADEM_REBOUND_REMOVE (0), "
+                          "ADEM_REBOUND_RERELEASE (1) or ADEM_REBOUND_LID (2)",
+                          (int)def->rebound);
   if (!world->wall)
     return adem_error_set(err, ADEM_EINVAL, "wall = 0: a deposition needs the "
                           "substrate wall (wall = 1)");
@@ -368,7 +390,54 @@ static adem_status guard(const adem_deposit *dep, adem_error *err)
   return ADEM_OK;
 }
 
-/* Re-releases, the bed's top and z_in, and the rest criteria. */
+/* [doc:rebound-rule] */
+/* Spheres above the release plane and moving up: the rebound rule. */
+static adem_status apply_rebound_rule(adem_deposit *dep, adem_error *err)
+{
+  adem_world *w = dep->world;
+  const double z_top = adem_world_get_def(w)->z_wall + dep->progress.z_in;
+  adem_world_view view = adem_world_get_view(w);
+  adem_status status;
+  size_t i = 0;
+  while (i < view.n) {
+    double x[3], v[3];
+    if (!(view.x[2][i] > z_top && view.v[2][i] > 0)) {
+      i++;
+      continue;
+    }
+    switch (dep->def.rebound) {
+    case ADEM_REBOUND_REMOVE:      /* it leaves; the next one moves to i */
+      if ((status = adem_world_remove(w, i, err)))
+        return status;
+      dep->progress.left++;
+      break;
+    case ADEM_REBOUND_RERELEASE:   /* a new arrival from a fresh spot */
+      if ((status = draw_spot(dep, x, err)))
+        return status;
+      v[0] = v[1] = 0;
+      v[2] = -dep->def.U0;
+      if ((status = adem_world_set_particle(w, i, x, v, NULL, err)))
+        return status;
+      dep->progress.rereleased++;
+      i++;
+      break;
+    case ADEM_REBOUND_LID:         /* reflected, speed kept */
+      v[0] = view.v[0][i];
+      v[1] = view.v[1][i];
+      v[2] = -view.v[2][i];
+      if ((status = adem_world_set_velocity(w, i, v, err)))
+        return status;
+      dep->progress.reflected++;
+      i++;
+      break;
+    }
+    view = adem_world_get_view(w);
+  }
+  return ADEM_OK;
+}
+/* [/doc:rebound-rule] */
+
+/* The rebound rule, the bed's top and z_in, and the rest criteria. */
 static adem_status check(adem_deposit *dep, adem_error *err)
 {
   adem_world *w = dep->world;
@@ -388,29 +457,20 @@ static adem_status check(adem_deposit *dep, adem_error *err)
   }
   p->time = now;
 
-  /* [doc:rerelease] */
-  /* Spheres that bounced back above the release plane start again. */
-  for (i = 0; i < view.n; i++) {
-    if (view.x[2][i] - wd->z_wall > p->z_in && view.v[2][i] > 0) {
-      double x[3], v[3] = { 0, 0, 0 };
-      if ((status = draw_spot(dep, x, err)))
-        return status;
-      v[2] = -dep->def.U0;
-      if ((status = adem_world_set_particle(w, i, x, v, NULL, err)))
-        return status;
-      p->rereleased++;
-      view = adem_world_get_view(w);
-    }
-  }
-  /* [/doc:rerelease] */
+  if ((status = apply_rebound_rule(dep, err)))
+    return status;
+  view = adem_world_get_view(w);
 
   /* The bed's top: the highest surface point of a sphere touching anything. */
   if (grow_scratch(dep, view.n))
     return adem_error_set(err, ADEM_ENOMEM, "out of memory in the deposition check");
   adem_world_get_coordination(w, dep->coordination, dep->wall_contact);
+  p->in_flight = 0;
   for (i = 0; i < view.n; i++)
     if (dep->coordination[i] > 0 || dep->wall_contact[i] > 0)
       top = fmax(top, view.x[2][i] + view.r[i] - wd->z_wall);
+    else
+      p->in_flight++;
   p->bed_top = top;
   if (top + dep->def.top_gap > p->z_in) {
     p->z_in = top + dep->def.top_gap;
@@ -418,8 +478,9 @@ static adem_status check(adem_deposit *dep, adem_error *err)
   }
 
   /* [doc:rest] */
-  /* Rest: only once everything is released. */
-  if (p->released == dep->def.N) {
+  /* Rest: only once everything is released and has landed (a sphere that
+     touches nothing is in flight, and no event marks its flight). */
+  if (p->released == dep->def.N && p->in_flight == 0) {
     double quiet_since = fmax(p->last_event_time, dep->last_release_time);
     if (now - quiet_since >= dep->def.rest_window) {
       p->end = ADEM_DEPOSIT_AT_REST_QUIET;
@@ -478,7 +539,7 @@ adem_status adem_deposit_advance(adem_deposit *dep, size_t max_steps,
 /* ---------------------------------------------------------------- */
 
 #define CHECKPOINT_MAGIC "ADEMCKP1"
-#define CHECKPOINT_FORMAT 2u   /* 2: adem_world_def.wall_w */
+#define CHECKPOINT_FORMAT 3u   /* 2: adem_world_def.wall_w; 3: the rebound rule */
 
 /* What must match between the writer and the reader of a checkpoint. */
 typedef struct {

@@ -385,6 +385,15 @@ static void drop_contact(adem_world *w, world_slot *s)
   memset(s->T_j, 0, sizeof s->T_j);
 }
 
+static adem_status check_index(const adem_world *w, size_t i, adem_error *err)
+{
+  if (i < w->n)
+    return ADEM_OK;
+  return adem_error_set(err, ADEM_EINVAL, "particle index %lu is out of range: "
+                        "the world has %lu particles", (unsigned long)i,
+                        (unsigned long)w->n);
+}
+
 adem_status adem_world_set_particle(adem_world *world, size_t i,
                                     const double x[3], const double v[3],
                                     const double omega[3], adem_error *err)
@@ -392,10 +401,8 @@ adem_status adem_world_set_particle(adem_world *world, size_t i,
   adem_world *w = world;
   adem_status status;
   size_t k;
-  if (i >= w->n)
-    return adem_error_set(err, ADEM_EINVAL, "particle index %lu is out of "
-                          "range: the world has %lu particles",
-                          (unsigned long)i, (unsigned long)w->n);
+  if ((status = check_index(w, i, err)))
+    return status;
   if ((status = check_state(w, x, v, omega, err)))
     return status;
   for (k = 0; k < w->n_slots; k++)
@@ -403,6 +410,81 @@ adem_status adem_world_set_particle(adem_world *world, size_t i,
       drop_contact(w, &w->slots[k]);
   drop_contact(w, &w->wall[i]);
   place(w, i, x, v, omega);
+  w->need_rebuild = 1;
+  return adem_error_clear(err);
+}
+
+adem_status adem_world_set_velocity(adem_world *world, size_t i,
+                                    const double v[3], adem_error *err)
+{
+  int c;
+  adem_status status = check_index(world, i, err);
+  if (status)
+    return status;
+  if (!(isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2])))
+    return adem_error_set(err, ADEM_EINVAL, "velocity of particle %lu is not "
+                          "finite: v = (%g, %g, %g)", (unsigned long)i, v[0],
+                          v[1], v[2]);
+  for (c = 0; c < 3; c++)
+    world->v[c][i] = v[c];
+  return adem_error_clear(err);
+}
+
+/* Moves particle src's state to index dst < src (adem_world_remove()). */
+static void move_particle(adem_world *w, size_t dst, size_t src)
+{
+  int c;
+  for (c = 0; c < 3; c++) {
+    w->x[c][dst] = w->x[c][src];
+    w->v[c][dst] = w->v[c][src];
+    w->omega[c][dst] = w->omega[c][src];
+    w->force[c][dst] = w->force[c][src];
+    w->torque[c][dst] = w->torque[c][src];
+  }
+  w->r[dst] = w->r[src];
+  w->m[dst] = w->m[src];
+  w->inv_m[dst] = w->inv_m[src];
+  w->inv_I[dst] = w->inv_I[src];
+  w->wall[dst] = w->wall[src];
+  w->wall[dst].i = dst;
+}
+
+adem_status adem_world_remove(adem_world *world, size_t i, adem_error *err)
+{
+  adem_world *w = world;
+  adem_status status;
+  size_t k, kept = 0, p;
+  double v2 = 0, w2 = 0;
+  int c;
+  if ((status = check_index(w, i, err)))
+    return status;
+  for (c = 0; c < 3; c++) {
+    v2 += w->v[c][i] * w->v[c][i];
+    w2 += w->omega[c][i] * w->omega[c][i];
+  }
+  w->removed += 0.5 * w->m[i] * v2 + 0.5 * w2 / w->inv_I[i] +
+                w->m[i] * w->def.gravity * (w->x[2][i] - w->def.z_wall);
+  /* The pair list loses i's slots; the others' indices above i drop by
+     one, which keeps the list sorted by (i, j). */
+  for (k = 0; k < w->n_slots; k++) {
+    world_slot *s = &w->slots[k];
+    if (s->i == i || s->j == i) {
+      drop_contact(w, s);
+      world_retire_slot(w, s);
+      continue;
+    }
+    if (s->i > i)
+      s->i--;
+    if (s->j > i)
+      s->j--;
+    w->slots[kept++] = *s;
+  }
+  w->n_slots = kept;
+  drop_contact(w, &w->wall[i]);
+  world_retire_slot(w, &w->wall[i]);
+  for (p = i + 1; p < w->n; p++)
+    move_particle(w, p - 1, p);
+  w->n--;
   w->need_rebuild = 1;
   return adem_error_clear(err);
 }

@@ -279,6 +279,119 @@ START_TEST(test_resolve_and_adhesion_number)
 }
 END_TEST
 
+/*
+ * The rebound rule on one sphere thrown upward through the release plane:
+ * N = 2 with the second release far off, so the first sphere is alone.
+ * It is released, then set just below z_in moving up at 2 m/s (and
+ * sideways at 0.1 m/s); within the next bookkeeping check (every 100
+ * steps) it is above z_in and the rule acts.
+ */
+static adem_deposit *throw_up(adem_rebound rule, double *z_in)
+{
+  adem_world_def w;
+  adem_deposit_def d;
+  adem_deposit *dep;
+  adem_error err;
+  double x[3] = { 5e-6, 5e-6, 0 }, v[3] = { 0.1, 0, 2.0 };
+  small_case(&w, &d);
+  w.threads = 1;
+  d.N = 2;
+  d.release_interval = 1e-3;
+  d.rebound = rule;
+  dep = adem_deposit_alloc(&w, &d, &err);
+  ck_assert_msg(dep != NULL, "%s", err.message);
+  ck_assert_int_eq(adem_deposit_advance(dep, 1, &err), ADEM_OK);
+  ck_assert_uint_eq(adem_deposit_get_progress(dep).released, 1);
+  *z_in = adem_deposit_get_progress(dep).z_in;
+  x[2] = *z_in - 0.05e-6;
+  ck_assert_int_eq(adem_world_set_particle(adem_deposit_world(dep), 0, x, v, NULL,
+                                           &err), ADEM_OK);
+  ck_assert_int_eq(adem_deposit_advance(dep, 300, &err), ADEM_OK);
+  ck_assert_int_eq(adem_deposit_get_progress(dep).end, ADEM_DEPOSIT_RUNNING);
+  return dep;
+}
+
+START_TEST(test_rebound_remove)
+{
+  double z_in;
+  adem_deposit *dep = throw_up(ADEM_REBOUND_REMOVE, &z_in);
+  const adem_world *w = adem_deposit_world_const(dep);
+  adem_deposit_progress p = adem_deposit_get_progress(dep);
+  adem_world_energy e = adem_world_get_energy(w);
+  double m = 2500 * (4.0 / 3.0) * M_PI * 1e-18;
+  ck_assert_uint_eq(adem_world_get_view(w).n, 0);
+  ck_assert_uint_eq(p.released, 1);
+  ck_assert_uint_eq(p.left, 1);
+  ck_assert_uint_eq(p.rereleased + p.reflected, 0);
+  /* what it carried away is counted: the balance still holds the energy
+     it had when thrown, m (0.1^2 + 2^2) / 2 + m g z, to the integrator's
+     error (a few hundred steps of free flight) */
+  ck_assert_rel(e.total, 0.5 * m * (0.01 + 4.0) + m * 9.81 * (z_in - 0.05e-6), 1e-9);
+  ck_assert_rel(e.removed, e.total, 1e-15);
+  adem_deposit_free(dep);
+}
+END_TEST
+
+START_TEST(test_rebound_rerelease)
+{
+  double z_in;
+  adem_deposit *dep = throw_up(ADEM_REBOUND_RERELEASE, &z_in);
+  adem_world_view view = adem_world_get_view(adem_deposit_world_const(dep));
+  adem_deposit_progress p = adem_deposit_get_progress(dep);
+  ck_assert_uint_eq(view.n, 1);
+  ck_assert_uint_eq(p.released, 1);
+  ck_assert_uint_eq(p.rereleased, 1);
+  ck_assert_uint_eq(p.left + p.reflected, 0);
+  /* back at the release plane, moving straight down at U0 (plus what
+     gravity added since: < 1e-5 m/s) */
+  ck_assert(view.x[2][0] <= z_in &&
+            view.x[2][0] > z_in - 300 * adem_world_dt(adem_deposit_world_const(dep)) * 0.5);
+  ck_assert(view.v[0][0] == 0 && view.v[1][0] == 0);
+  ck_assert_rel(view.v[2][0], -0.5, 2e-5);
+  adem_deposit_free(dep);
+}
+END_TEST
+
+START_TEST(test_rebound_lid)
+{
+  double z_in;
+  adem_deposit *dep = throw_up(ADEM_REBOUND_LID, &z_in);
+  adem_world_view view = adem_world_get_view(adem_deposit_world_const(dep));
+  adem_deposit_progress p = adem_deposit_get_progress(dep);
+  ck_assert_uint_eq(view.n, 1);
+  ck_assert_uint_eq(p.reflected, 1);
+  ck_assert_uint_eq(p.left + p.rereleased, 0);
+  /* reflected where it was: moving down at the speed it rose with (less
+     what gravity took over 300 steps, < 1e-5 m/s), sideways unchanged */
+  ck_assert(fabs(view.x[2][0] - z_in) <
+            300 * adem_world_dt(adem_deposit_world_const(dep)) * 2.0);
+  ck_assert(view.v[0][0] == 0.1 && view.v[1][0] == 0);
+  ck_assert_rel(view.v[2][0], -2.0, 1e-5);
+  adem_deposit_free(dep);
+}
+END_TEST
+
+START_TEST(test_rebound_default_and_names)
+{
+  adem_world_def w;
+  adem_deposit_def d = adem_deposit_def_default();
+  adem_error err;
+  ck_assert_int_eq(d.rebound, ADEM_REBOUND_REMOVE);
+  ck_assert_str_eq(adem_rebound_name(ADEM_REBOUND_REMOVE), "remove");
+  ck_assert_str_eq(adem_rebound_name(ADEM_REBOUND_RERELEASE), "rerelease");
+  ck_assert_str_eq(adem_rebound_name(ADEM_REBOUND_LID), "lid");
+  ck_assert_ptr_null(adem_rebound_name((adem_rebound)3));
+  small_case(&w, &d);
+  d.rebound = (adem_rebound)3;
+  ck_assert_int_eq(adem_deposit_def_validate(&d, &w, &err), ADEM_EINVAL);
+  ck_assert_ptr_nonnull(strstr(err.message, "rebound = 3"));
+  ck_assert(adem_deposit_end_is_packing(ADEM_DEPOSIT_AT_REST_QUIET));
+  ck_assert(adem_deposit_end_is_packing(ADEM_DEPOSIT_AT_REST_ENERGY));
+  ck_assert(!adem_deposit_end_is_packing(ADEM_DEPOSIT_TIME_LIMIT));
+  ck_assert(!adem_deposit_end_is_packing(ADEM_DEPOSIT_RUNNING));
+}
+END_TEST
+
 static Suite *deposit_suite(void)
 {
   Suite *s = suite_create("deposit");
@@ -293,6 +406,10 @@ static Suite *deposit_suite(void)
   tcase_add_test(tc, test_resolve_and_adhesion_number);
   tcase_add_test(tc, test_checkpoint_bitwise);
   tcase_add_test(tc, test_checkpoint_refused);
+  tcase_add_test(tc, test_rebound_remove);
+  tcase_add_test(tc, test_rebound_rerelease);
+  tcase_add_test(tc, test_rebound_lid);
+  tcase_add_test(tc, test_rebound_default_and_names);
   tcase_add_test(runs, test_small_deposition);
   tcase_add_test(runs, test_reproducible_and_thread_independent);
   suite_add_tcase(s, tc);

@@ -327,6 +327,13 @@ static int write_result(const char *path, const run_config *cfg,
              h5out_attr_text(file, "adem_version", adem_version()) ||
              h5out_attr_text(file, "configuration", text) ||
              h5out_attr_text(file, "end", adem_deposit_end_name(p.end)) ||
+             h5out_attr_u64(file, "packing", (unsigned long long)
+                            adem_deposit_end_is_packing(p.end)) ||
+             h5out_attr_text(file, "rebound", adem_rebound_name(cfg->deposit.rebound)) ||
+             h5out_attr_u64(file, "released", p.released) ||
+             h5out_attr_u64(file, "left", p.left) ||
+             h5out_attr_u64(file, "reflected", p.reflected) ||
+             h5out_attr_u64(file, "held", view.n) ||
              h5out_attr_double(file, "time", p.time) ||
              h5out_attr_u64(file, "steps", adem_world_steps(w)) ||
              h5out_attr_double(file, "dt", adem_world_dt(w)) ||
@@ -507,6 +514,12 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
             (unsigned long)adem_world_steps(w));
     fprintf(out, "  \"time\": %.6g,\n  \"end\": \"%s\",\n", p.time,
             adem_deposit_end_name(p.end));
+    fprintf(out, "  \"packing\": %s,\n", adem_deposit_end_is_packing(p.end) ? "true" : "false");
+    fprintf(out, "  \"rebound\": \"%s\",\n  \"released\": %lu,\n  \"left\": %lu,\n"
+                 "  \"reflected\": %lu,\n  \"held\": %lu,\n",
+            adem_rebound_name(cfg->deposit.rebound), (unsigned long)p.released,
+            (unsigned long)p.left, (unsigned long)p.reflected,
+            (unsigned long)adem_world_get_view(w).n);
     if (a->slab_ok) {
       fprintf(out, "  \"slab\": [%.6g, %.6g],\n  \"phi\": ", a->slab.z_lo, a->slab.z_hi);
       json_number(out, "%.6g", a->phi);
@@ -539,6 +552,13 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
   fprintf(out, "  dt                          %.4g s  (%lu steps, %.4g s simulated)\n",
           adem_world_dt(w), (unsigned long)adem_world_steps(w), p.time);
   fprintf(out, "  ended                       %s\n", adem_deposit_end_name(p.end));
+  if (!adem_deposit_end_is_packing(p.end))
+    fprintf(out, "  NOT A PACKING               the bed was still moving when the run "
+                 "stopped: phi and Z below describe no packing (raise time_limit)\n");
+  fprintf(out, "  spheres                     %lu released, %lu left through the top, "
+               "%lu held (rebound = %s)\n", (unsigned long)p.released,
+          (unsigned long)p.left, (unsigned long)adem_world_get_view(w).n,
+          adem_rebound_name(cfg->deposit.rebound));
   if (a->slab_ok) {
     fprintf(out, "  bulk slab                   %.4g m <= z <= %.4g m (%lu particles)\n",
             a->slab.z_lo, a->slab.z_hi, (unsigned long)a->zstats.n_in_slab);
@@ -554,8 +574,10 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
   }
   fprintf(out, "  contacts                    %lu particle-particle, %lu with the wall\n",
           (unsigned long)s.contacts, (unsigned long)s.wall_contacts);
-  fprintf(out, "  re-released                 %lu (z_in moved up %lu times, now %.4g m)\n",
-          (unsigned long)p.rereleased, (unsigned long)p.z_in_moves, p.z_in);
+  fprintf(out, "  re-released, reflected      %lu, %lu\n", (unsigned long)p.rereleased,
+          (unsigned long)p.reflected);
+  fprintf(out, "  release height z_in         %.4g m (moved up %lu times)\n", p.z_in,
+          (unsigned long)p.z_in_moves);
   fprintf(out, "  wall time                   %.1f s, %.3g particle-steps/s, %d thread(s)\n",
           wall_time, rate, threads);
   fprintf(out, "  output                      %s\n", path);

@@ -21,7 +21,7 @@
 #include "cli.h"
 #include "config.h"
 
-typedef enum { T_DOUBLE, T_SIZE, T_ULONG, T_INT, T_STRING, T_BREAK_RULE } key_type;
+typedef enum { T_DOUBLE, T_SIZE, T_ULONG, T_INT, T_STRING, T_CHOICE } key_type;
 
 typedef struct {
   const char *key;
@@ -29,47 +29,58 @@ typedef struct {
   size_t offset;          /* in run_config */
   const char *unit;
   const char *help;
+  const char *const *choices;  /* T_CHOICE: the names of the enum's values
+                                  0, 1, ..., NULL-terminated */
 } key_def;
+
+/* T_CHOICE fields are library enums, read and written as int. */
+typedef char enum_is_int[sizeof(adem_break_rule) == sizeof(int) &&
+                         sizeof(adem_rebound) == sizeof(int) ? 1 : -1];
+
+/* In the order of adem_break_rule and adem_rebound. */
+static const char *const break_rules[] = { "displacement", "load", NULL };
+static const char *const rebound_rules[] = { "remove", "rerelease", "lid", NULL };
 
 #define F(member) offsetof(run_config, member)
 
 static const key_def keys[] = {
   /* the particles */
-  { "N", T_SIZE, F(deposit.N), "", "number of spheres released (Table S1: 1000)" },
-  { "r_p", T_DOUBLE, F(deposit.r_p), "m", "sphere radius (Table S1: 1e-6)" },
-  { "rho", T_DOUBLE, F(world.material.rho), "kg/m^3", "density (Table S1: 2500)" },
-  { "E", T_DOUBLE, F(world.material.E), "Pa", "Young's modulus (physics.md 11: 1e8)" },
-  { "nu", T_DOUBLE, F(world.material.nu), "", "Poisson ratio, in (-1, 0.5) (physics.md 11: 0.33)" },
+  { "N", T_SIZE, F(deposit.N), "", "number of spheres released (Table S1: 1000)", NULL },
+  { "r_p", T_DOUBLE, F(deposit.r_p), "m", "sphere radius (Table S1: 1e-6)", NULL },
+  { "rho", T_DOUBLE, F(world.material.rho), "kg/m^3", "density (Table S1: 2500)", NULL },
+  { "E", T_DOUBLE, F(world.material.E), "Pa", "Young's modulus (physics.md 11: 1e8)", NULL },
+  { "nu", T_DOUBLE, F(world.material.nu), "", "Poisson ratio, in (-1, 0.5) (physics.md 11: 0.33)", NULL },
   /* the contacts */
-  { "w", T_DOUBLE, F(world.model.w), "J/m^2", "work of adhesion, 2 gamma (Table S1: 0.030)" },
-  { "mu_f", T_DOUBLE, F(world.model.mu_f), "", "sliding friction coefficient (SI: 0.3)" },
-  { "theta_crit", T_DOUBLE, F(world.model.theta_crit), "rad", "critical rolling angle (SI: 0.01)" },
-  { "alpha_n", T_DOUBLE, F(world.model.alpha_n), "", "normal damping coefficient (physics.md 2: 0.4); or give e_n" },
-  { "e_n", T_DOUBLE, F(e_n), "", "restitution coefficient in (0, 1], mapped to alpha_n by Marshall's fit; 0: use alpha_n" },
-  { "wall_w", T_DOUBLE, F(world.wall_w), "J/m^2", "work of adhesion with the substrate; -1: the same as w (physics.md 6); 0: a Hertz (non-adhesive) wall, off which a cohesive bed can bounce (the quiet rest rule may then end a run in flight: set rest_energy_fraction)" },
-  { "break_rule", T_BREAK_RULE, F(world.model.break_rule), "", "when a contact breaks: displacement (at -delta_C, default) or load (at F = -F_C)" },
+  { "w", T_DOUBLE, F(world.model.w), "J/m^2", "work of adhesion, 2 gamma (Table S1: 0.030)", NULL },
+  { "mu_f", T_DOUBLE, F(world.model.mu_f), "", "sliding friction coefficient (SI: 0.3)", NULL },
+  { "theta_crit", T_DOUBLE, F(world.model.theta_crit), "rad", "critical rolling angle (SI: 0.01)", NULL },
+  { "alpha_n", T_DOUBLE, F(world.model.alpha_n), "", "normal damping coefficient (physics.md 2: 0.4); or give e_n", NULL },
+  { "e_n", T_DOUBLE, F(e_n), "", "restitution coefficient in (0, 1], mapped to alpha_n by Marshall's fit; 0: use alpha_n", NULL },
+  { "wall_w", T_DOUBLE, F(world.wall_w), "J/m^2", "work of adhesion with the substrate; -1: the same as w (physics.md 6); 0: a Hertz (non-adhesive) wall, off which a cohesive bed can bounce (the quiet rest rule may then end a run in flight: set rest_energy_fraction)", NULL },
+  { "break_rule", T_CHOICE, F(world.model.break_rule), "", "when a contact breaks: displacement (at -delta_C, default) or load (at F = -F_C)", break_rules },
   /* the box and the protocol */
-  { "U0", T_DOUBLE, F(deposit.U0), "m/s", "release speed (Table S2: 0.5)" },
-  { "L", T_DOUBLE, F(L), "m", "box side, periodic in x and y; 0: 20 r_p (Table S1)" },
-  { "H", T_DOUBLE, F(deposit.H), "m", "release height above the substrate; 0: 4 L (Table S1)" },
-  { "g", T_DOUBLE, F(world.gravity), "m/s^2", "gravity along -z (Table S1: 9.81)" },
-  { "dt", T_DOUBLE, F(world.dt), "s", "time step; 0: T/50 (physics.md 7)" },
-  { "release_interval", T_DOUBLE, F(deposit.release_interval), "s", "time between releases; 0: (H/U0)/50" },
-  { "top_gap", T_DOUBLE, F(deposit.top_gap), "m", "least gap between the bed's top and the release height; 0: 4 r_p" },
-  { "rest_window", T_DOUBLE, F(deposit.rest_window), "s", "quiet time that means at rest; 0: 100 oscillation periods" },
-  { "rest_energy_fraction", T_DOUBLE, F(deposit.rest_energy_fraction), "", "at rest when kinetic energy < this * N m U0^2 / 2 (1e-6)" },
-  { "time_limit", T_DOUBLE, F(deposit.time_limit), "s", "simulated time at which the run stops anyway; 0: 2 (N interval + H/U0) + 10 windows" },
-  { "seed", T_ULONG, F(deposit.seed), "", "seed of the random generator (1)" },
-  { "skin", T_DOUBLE, F(world.skin), "m", "Verlet skin of the pair list; 0: 0.1 r_p" },
-  { "threads", T_INT, F(world.threads), "", "OpenMP threads; 0: OpenMP's default; results do not depend on it" },
+  { "U0", T_DOUBLE, F(deposit.U0), "m/s", "release speed (Table S2: 0.5)", NULL },
+  { "L", T_DOUBLE, F(L), "m", "box side, periodic in x and y; 0: 20 r_p (Table S1)", NULL },
+  { "H", T_DOUBLE, F(deposit.H), "m", "release height above the substrate; 0: 4 L (Table S1)", NULL },
+  { "g", T_DOUBLE, F(world.gravity), "m/s^2", "gravity along -z (Table S1: 9.81)", NULL },
+  { "dt", T_DOUBLE, F(world.dt), "s", "time step; 0: T/50 (physics.md 7)", NULL },
+  { "release_interval", T_DOUBLE, F(deposit.release_interval), "s", "time between releases; 0: (H/U0)/50", NULL },
+  { "top_gap", T_DOUBLE, F(deposit.top_gap), "m", "least gap between the bed's top and the release height; 0: 4 r_p", NULL },
+  { "rest_window", T_DOUBLE, F(deposit.rest_window), "s", "quiet time that means at rest; 0: 100 oscillation periods", NULL },
+  { "rest_energy_fraction", T_DOUBLE, F(deposit.rest_energy_fraction), "", "at rest when kinetic energy < this * N m U0^2 / 2 (1e-6)", NULL },
+  { "rebound", T_CHOICE, F(deposit.rebound), "", "a sphere that rises above the release height: remove (it leaves: an open top, default), rerelease (put back at once at the release height, moving down at U0) or lid (reflected, speed kept)", rebound_rules },
+  { "time_limit", T_DOUBLE, F(deposit.time_limit), "s", "simulated time at which the run stops anyway; 0: 2 (N interval + H/U0) + 10 windows", NULL },
+  { "seed", T_ULONG, F(deposit.seed), "", "seed of the random generator (1)", NULL },
+  { "skin", T_DOUBLE, F(world.skin), "m", "Verlet skin of the pair list; 0: 0.1 r_p", NULL },
+  { "threads", T_INT, F(world.threads), "", "OpenMP threads; 0: OpenMP's default; results do not depend on it", NULL },
   /* the output */
-  { "output", T_STRING, F(output), "", "HDF5 result file (an XDMF sidecar is written beside it)" },
-  { "snapshot_every", T_SIZE, F(snapshot_every), "steps", "write a snapshot of positions every this many steps; 0: none" },
+  { "output", T_STRING, F(output), "", "HDF5 result file (an XDMF sidecar is written beside it)", NULL },
+  { "snapshot_every", T_SIZE, F(snapshot_every), "steps", "write a snapshot of positions every this many steps; 0: none", NULL },
   /* checkpoints (may change on --resume) */
-  { "checkpoint", T_STRING, F(checkpoint), "", "checkpoint file (HDF5); default: the output's name with .ckpt.h5" },
-  { "checkpoint_every", T_SIZE, F(checkpoint_every), "steps", "write a checkpoint every this many steps; 0: by wall time only" },
-  { "checkpoint_seconds", T_DOUBLE, F(checkpoint_seconds), "s", "write a checkpoint every this many wall-clock seconds (600); 0: by steps only" },
-  { "unchecked_dt", T_INT, F(world.unchecked_dt), "", "1: accept a dt that cannot resolve a contact (only to test the instability guard)" },
+  { "checkpoint", T_STRING, F(checkpoint), "", "checkpoint file (HDF5); default: the output's name with .ckpt.h5", NULL },
+  { "checkpoint_every", T_SIZE, F(checkpoint_every), "steps", "write a checkpoint every this many steps; 0: by wall time only", NULL },
+  { "checkpoint_seconds", T_DOUBLE, F(checkpoint_seconds), "s", "write a checkpoint every this many wall-clock seconds (600); 0: by steps only", NULL },
+  { "unchecked_dt", T_INT, F(world.unchecked_dt), "", "1: accept a dt that cannot resolve a contact (only to test the instability guard)", NULL },
 };
 
 #define N_KEYS (sizeof keys / sizeof keys[0])
@@ -158,14 +169,23 @@ int config_set(run_config *cfg, const char *key, const char *value,
                              "a blank (the configuration format could not hold it)");
     strcpy((char *)field, value);
     break;
-  case T_BREAK_RULE:
-    if (strcmp(value, "displacement") == 0)
-      *(adem_break_rule *)field = ADEM_BREAK_DISPLACEMENT;
-    else if (strcmp(value, "load") == 0)
-      *(adem_break_rule *)field = ADEM_BREAK_LOAD;
-    else
-      return cli_range_error(opt, value, "break_rule must be 'displacement' or 'load'");
-    break;
+  case T_CHOICE: {
+    char allowed[160];
+    int c;
+    for (c = 0; def->choices[c] != NULL; c++)
+      if (strcmp(value, def->choices[c]) == 0) {
+        memcpy(field, &c, sizeof c);
+        break;
+      }
+    if (def->choices[c] != NULL)
+      break;
+    snprintf(allowed, sizeof allowed, "%s must be", key);
+    for (c = 0; def->choices[c] != NULL; c++)
+      snprintf(allowed + strlen(allowed), sizeof allowed - strlen(allowed), "%s '%s'",
+               c == 0 ? "" : def->choices[c + 1] == NULL ? " or" : ",",
+               def->choices[c]);
+    return cli_range_error(opt, value, allowed);
+  }
   }
   if (strcmp(key, "alpha_n") == 0)
     cfg->alpha_n_set = 1;
@@ -465,10 +485,12 @@ void config_print(const run_config *cfg, FILE *out)
     case T_ULONG:  fprintf(out, "%lu", *(const unsigned long *)field); break;
     case T_INT:    fprintf(out, "%d", *(const int *)field); break;
     case T_STRING: fprintf(out, "%s", (const char *)field); break;
-    case T_BREAK_RULE:
-      fprintf(out, "%s", *(const adem_break_rule *)field == ADEM_BREAK_LOAD
-                         ? "load" : "displacement");
+    case T_CHOICE: {
+      int c;
+      memcpy(&c, field, sizeof c);
+      fprintf(out, "%s", keys[k].choices[c]);
       break;
+    }
     }
     if (keys[k].unit[0])
       fprintf(out, "   # %s", keys[k].unit);

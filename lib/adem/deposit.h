@@ -10,15 +10,20 @@
  *   - If the bed's top (the highest surface point of a sphere that touches
  *     something) comes within top_gap of z_in, z_in moves up to keep that
  *     gap; the number of such moves is reported.
- *   - A sphere that rises above z_in (moving up) is taken out and released
- *     again at once as a new sphere from a fresh spot at z_in; the number
- *     of such re-releases is reported.
+ *   - A sphere that rises above z_in (moving up: it rebounded, or an
+ *     impact ejected it) is handled by the rebound rule (adem_rebound):
+ *     removed for good (an open top, the default), re-released at once
+ *     from a fresh spot at z_in moving down at U0, or reflected (a lid:
+ *     its vertical velocity reversed, its speed kept).  The numbers of
+ *     spheres that left, were re-released and were reflected are reported.
  *   - The run ends when all N are released and the bed is at rest, or at
- *     the time limit.  At rest (physics.md 8): since the last release, for
- *     rest_window seconds no contact has been made or broken and none has
- *     reached a sliding, rolling or twisting limit -- or, whichever comes
- *     first, the total kinetic energy is below rest_energy_fraction
- *     * N * m U0^2 / 2.
+ *     the time limit.  At rest (physics.md 8): no sphere is in flight
+ *     (every one touches another or the substrate), and since the last
+ *     release, for rest_window seconds no contact has been made or broken
+ *     and none has reached a sliding, rolling or twisting limit -- or,
+ *     whichever comes first, the total kinetic energy is below
+ *     rest_energy_fraction * N * m U0^2 / 2.  A run that stops at its
+ *     time limit has formed no packing (adem_deposit_end_is_packing()).
  *
  * The world is an ordinary adem_world (world.h): a caller may inspect it
  * between calls of adem_deposit_advance(), which runs the protocol in
@@ -39,6 +44,23 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* [doc:rebound] */
+/* What happens to a sphere that rises above the release height z_in. */
+typedef enum adem_rebound {
+  ADEM_REBOUND_REMOVE = 0,     /* it leaves the simulation for good: an open
+                                  top.  Exactly N spheres are released; the
+                                  bed holds N minus those that left */
+  ADEM_REBOUND_RERELEASE,      /* it is put back at once at a random spot of
+                                  the release plane, moving down at U0: an
+                                  extra arrival */
+  ADEM_REBOUND_LID             /* it is reflected: vertical velocity reversed,
+                                  speed kept (a closed box; no sphere leaves) */
+} adem_rebound;
+/* [/doc:rebound] */
+
+/* The rule's name ("remove", "rerelease", "lid"), or NULL if out of range. */
+const char *adem_rebound_name(adem_rebound rule);
 
 /* [doc:deposit-def] */
 /* The protocol's parameters.  Fill with adem_deposit_def_default(). */
@@ -62,6 +84,9 @@ typedef struct adem_deposit_def {
   double time_limit;           /* simulated time at which the run stops anyway, s;
                                   0 means 2 (N release_interval + H/U0) + 10
                                   rest windows [decided here]. Default 0 */
+  adem_rebound rebound;        /* the rebound rule above z_in. Default
+                                  ADEM_REBOUND_REMOVE (doc chapter 8 gives the
+                                  measurements behind the choice) */
   unsigned long seed;          /* seed of the random generator. Default 1 */
 } adem_deposit_def;
 /* [/doc:deposit-def] */
@@ -101,12 +126,23 @@ typedef enum adem_deposit_end {
 /* Name of an end reason: "running", "at rest (quiet)", ... */
 const char *adem_deposit_end_name(adem_deposit_end end);
 
+/*
+ * 1 if a run that ended so has formed a packing (it came to rest), 0 if
+ * not (still running, or stopped at its time limit with the bed still
+ * moving: its phi and Z describe no packing and must not be averaged
+ * with those of packings).
+ */
+int adem_deposit_end_is_packing(adem_deposit_end end);
+
 /* Progress of a deposition. */
 typedef struct adem_deposit_progress {
   size_t released;             /* spheres released so far (<= N) */
-  size_t rereleased;           /* spheres taken out above z_in and released again */
+  size_t left;                 /* spheres that rose above z_in and left (remove) */
+  size_t rereleased;           /* re-releases of spheres above z_in (rerelease) */
+  size_t reflected;            /* reflections of spheres at z_in (lid) */
   size_t z_in_moves;           /* times z_in moved up to keep top_gap */
   size_t redraws;              /* release spots redrawn because of an overlap */
+  size_t in_flight;            /* spheres touching nothing at the last check */
   double z_in;                 /* current release height above the substrate, m */
   double bed_top;              /* highest surface point of a touching sphere, m */
   double time;                 /* simulated time, s */

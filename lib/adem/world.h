@@ -141,6 +141,25 @@ adem_status adem_world_set_particle(adem_world *world, size_t i,
                                     const double x[3], const double v[3],
                                     const double omega[3], adem_error *err);
 
+/*
+ * Sets particle i's velocity to v (m/s), keeping everything else: its
+ * position, spin, contacts and their histories (the deposition's lid
+ * reflects a sphere so).  ADEM_EINVAL for a bad index or a v not finite.
+ */
+adem_status adem_world_set_velocity(adem_world *world, size_t i,
+                                    const double v[3], adem_error *err);
+
+/*
+ * Takes particle i out of the world for good (the deposition's open top):
+ * its contacts are dropped, and particles i + 1 ... n - 1 move down one
+ * index each, keeping their order.  Its kinetic and potential energy and
+ * its contacts' stored energy are counted as removed, so the energy
+ * balance stays closed.  The others' forces stay those of the last
+ * evaluation until the next step, as after adem_world_set_particle().
+ * ADEM_EINVAL for a bad index.
+ */
+adem_status adem_world_remove(adem_world *world, size_t i, adem_error *err);
+
 /* Read-only views of the particle arrays (valid until the world changes). */
 typedef struct adem_world_view {
   size_t n;                 /* number of particles */
@@ -217,7 +236,10 @@ typedef struct adem_world_energy {
   double dissipated_rolling;   /* irreversible rolling */
   double dissipated_twisting;  /* twisting slip */
   double dissipated_make_break;/* energy left in a contact when it breaks */
-  double removed;           /* stored energy of contacts dropped by set_particle */
+  double removed;           /* energy taken out of the world: stored energy of
+                               contacts dropped by set_particle and remove,
+                               and the kinetic and potential energy of
+                               removed particles */
   double total;             /* the sum of all of the above */
 } adem_world_energy;
 
