@@ -211,9 +211,17 @@ adem_status adem_deposit_def_resolve(adem_deposit_def *def,
     def->top_gap = 4.0 * def->r_p;                     /* physics.md 8 */
   if (def->rest_window == 0)
     def->rest_window = 100.0 * oscillation_period(world, def->r_p);
-  if (def->time_limit == 0)
+  if (def->time_limit == 0) {
+    /* [doc:time-limit] */
+    /* Twice the schedule, ten rest windows, and twice the longest flight
+       of a sphere that stays in the box: up to z_in and back down under
+       gravity, 2 (2 H / g)^(1/2) [decided here]. */
     def->time_limit = 2.0 * ((double)def->N * def->release_interval +
                              def->H / def->U0) + 10.0 * def->rest_window;
+    if (world->gravity > 0)
+      def->time_limit += 4.0 * sqrt(2.0 * def->H / world->gravity);
+    /* [/doc:time-limit] */
+  }
   return ADEM_OK;
 }
 

@@ -39,6 +39,9 @@
 #                                     threads must be in [0, 4096]
 #   break_rule=glue              2    command line: break_rule: 'glue' is out of
 #                                     range: break_rule must be 'displacement' or 'load'
+#   rebound=bounce               2    command line: rebound: 'bounce' is out of
+#                                     range: rebound must be 'remove', 'rerelease'
+#                                     or 'lid'
 #   output=                      2    command line: output: '' is out of range: a
 #                                     file name must not be empty
 #   -o ' x.h5'                   2    --output: output: ' x.h5' is out of range: a
@@ -204,6 +207,7 @@ done <<'EOF'
 2 | U0                           | 'U0' is not key=value
 2 | threads=5000                 | threads: '5000' is out of range | [0, 4096]
 2 | break_rule=glue              | break_rule: 'glue' is out of range | 'displacement' or 'load'
+2 | rebound=bounce               | rebound: 'bounce' is out of range | 'remove', 'rerelease' or 'lid'
 2 | output=                      | output: '' is out of range
 # out of range: the field, the value, the allowed range
 2 | U0=-1                        | U0 = -1 is out of range | > 0
@@ -379,7 +383,12 @@ json_ok() {
       || fail "--json: no \"$key\""
   done
 }
-json_ok "$work/out" N Ad dt steps end phi Z contacts output
+json_ok "$work/out" N Ad dt steps end packing rebound released left held reflected \
+  rereleased phi Z contacts output
+grep -qE '"rebound": "remove",' "$work/out" && pass "--json: the default rebound rule is remove" \
+  || fail "--json: rebound is not remove"
+grep -qE '"packing": true,' "$work/out" && pass "--json: a run at rest is a packing" \
+  || fail "--json: packing is not true: $(grep -E '"(end|packing)"' "$work/out" | tr '\n' ' ')"
 grep -qE '"N": 40,' "$work/out" && pass "--json: N = 40" || fail "--json: N is not 40"
 
 # A file name that JSON must escape.
@@ -392,6 +401,15 @@ if command -v python3 >/dev/null 2>&1; then
   [ "$got" = "$work/we\"ird\\dir/t.h5" ] && pass "--json: output name read back exactly" \
     || fail "--json: output read back as '$got'"
 fi
+
+# A run that stops at its time limit is no packing, and says so.
+run -q --json N=40 H=20e-6 time_limit=2e-5 -o "$work/run/limit.h5"
+expect "run stopped at its time limit" 0
+grep -qE '"packing": false,' "$work/out" && pass "time limit: --json packing false" \
+  || fail "time limit: packing is not false"
+stderr_has "time limit" "stopped at its time limit" "holds no packing"
+run -q N=40 H=20e-6 time_limit=2e-5 -o "$work/run/limit.h5"
+stdout_has "time limit" "NOT A PACKING"
 
 # --- SIGINT and SIGTERM -------------------------------------------------
 # The run stops at the end of its current steps with a message, exit 1;

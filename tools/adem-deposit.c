@@ -100,6 +100,11 @@ static void print_help(void)
     "the result again.  A checkpoint carries checksums (HDF5's Fletcher-32): a\n"
     "damaged one is refused, never continued from.\n"
     "\n"
+    "A sphere that rises above the release height is removed (rebound=remove,\n"
+    "an open top), re-released (rerelease) or reflected (lid).  A run that\n"
+    "stops at its time limit has formed no packing: the summary, the JSON\n"
+    "(\"packing\": false) and the result (attribute packing = 0) say so.\n"
+    "\n"
     "Exit status: 0 done; 1 the run or the output failed, or was interrupted\n"
     "(no output file is left behind); 2 bad command line or configuration\n"
     "(nothing was run).\n");
@@ -1092,6 +1097,10 @@ int main(int argc, char **argv)
       /* The result is complete: the checkpoint has served its purpose. */
       remove(cfg.checkpoint);
       print_summary(stdout, &cfg, dep, &a, wall_time, psteps, cfg.output, o.json);
+      if (!adem_deposit_end_is_packing(adem_deposit_get_progress(dep).end))
+        cli_error("warning: the run stopped at its time limit (%g s) with the bed "
+                  "still moving: '%s' holds no packing (packing = 0); raise "
+                  "time_limit", adem_deposit_get_def(dep)->time_limit, cfg.output);
     }
     analysis_free(&a);
   }

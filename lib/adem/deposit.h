@@ -83,7 +83,9 @@ typedef struct adem_deposit_def {
                                   N m U0^2 / 2, >= 0. Default 1e-6 (physics.md 8) */
   double time_limit;           /* simulated time at which the run stops anyway, s;
                                   0 means 2 (N release_interval + H/U0) + 10
-                                  rest windows [decided here]. Default 0 */
+                                  rest windows + 4 (2 H/g)^(1/2), the last
+                                  twice the longest flight under gravity
+                                  below z_in [decided here]. Default 0 */
   adem_rebound rebound;        /* the rebound rule above z_in. Default
                                   ADEM_REBOUND_REMOVE (doc chapter 8 gives the
                                   measurements behind the choice) */
