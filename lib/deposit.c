@@ -76,6 +76,7 @@ adem_deposit_def adem_deposit_def_default(void)
   d.top_gap = 0;               /* 4 r_p */
   d.rest_window = 0;           /* 100 T_osc */
   d.rest_energy_fraction = 1e-6;
+  d.rest_in_flight = 0.01;
   d.time_limit = 0;
   d.rebound = ADEM_REBOUND_REMOVE;
   d.seed = 1;
@@ -164,6 +165,10 @@ adem_status adem_deposit_def_validate(const adem_deposit_def *def,
   if (!nonneg_finite(def->rest_energy_fraction))
     return adem_error_set(err, ADEM_EINVAL, "rest_energy_fraction = %g is out of "
                           "range: it must be >= 0 and finite", def->rest_energy_fraction);
+  if (!(def->rest_in_flight >= 0 && def->rest_in_flight <= 1))
+    return adem_error_set(err, ADEM_EINVAL, "rest_in_flight = %g is out of range: "
+                          "the fraction of spheres that may be in flight at rest "
+                          "must be in [0, 1]", def->rest_in_flight);
   if (!nonneg_finite(def->time_limit))
     return adem_error_set(err, ADEM_EINVAL, "time_limit = %g is out of range: it "
                           "must be > 0 s (or 0: the default) and finite", def->time_limit);
@@ -486,9 +491,11 @@ static adem_status check(adem_deposit *dep, adem_error *err)
   }
 
   /* [doc:rest] */
-  /* Rest: only once everything is released and has landed (a sphere that
-     touches nothing is in flight, and no event marks its flight). */
-  if (p->released == dep->def.N && p->in_flight == 0) {
+  /* Rest: only once everything is released and has landed, but for at
+     most rest_in_flight of the spheres (a sphere that touches nothing is
+     in flight, and no event marks its flight). */
+  if (p->released == dep->def.N &&
+      (double)p->in_flight <= dep->def.rest_in_flight * (double)view.n) {
     double quiet_since = fmax(p->last_event_time, dep->last_release_time);
     if (now - quiet_since >= dep->def.rest_window) {
       p->end = ADEM_DEPOSIT_AT_REST_QUIET;

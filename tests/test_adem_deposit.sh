@@ -233,6 +233,7 @@ done <<'EOF'
 2 | rest_window=-1               | rest_window = -1 is out of range
 2 | rest_energy_fraction=-1      | rest_energy_fraction = -1 is out of range
 2 | time_limit=-1                | time_limit = -1 is out of range
+2 | rest_in_flight=1.5           | rest_in_flight = 1.5 is out of range | [0, 1]
 2 | skin=-1                      | skin = -1 is out of range
 2 | checkpoint_seconds=-1        | checkpoint_seconds = -1 is out of range
 # impossible combinations, and values double precision cannot carry
@@ -383,7 +384,7 @@ json_ok() {
       || fail "--json: no \"$key\""
   done
 }
-json_ok "$work/out" N Ad dt steps end packing rebound released left held reflected \
+json_ok "$work/out" N Ad dt steps end packing rebound released left held in_flight reflected \
   rereleased phi Z contacts output
 grep -qE '"rebound": "remove",' "$work/out" && pass "--json: the default rebound rule is remove" \
   || fail "--json: rebound is not remove"

@@ -339,6 +339,7 @@ static int write_result(const char *path, const run_config *cfg,
              h5out_attr_u64(file, "left", p.left) ||
              h5out_attr_u64(file, "reflected", p.reflected) ||
              h5out_attr_u64(file, "held", view.n) ||
+             h5out_attr_u64(file, "in_flight", p.in_flight) ||
              h5out_attr_double(file, "time", p.time) ||
              h5out_attr_u64(file, "steps", adem_world_steps(w)) ||
              h5out_attr_double(file, "dt", adem_world_dt(w)) ||
@@ -525,6 +526,7 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
             adem_rebound_name(cfg->deposit.rebound), (unsigned long)p.released,
             (unsigned long)p.left, (unsigned long)p.reflected,
             (unsigned long)adem_world_get_view(w).n);
+    fprintf(out, "  \"in_flight\": %lu,\n", (unsigned long)p.in_flight);
     if (a->slab_ok) {
       fprintf(out, "  \"slab\": [%.6g, %.6g],\n  \"phi\": ", a->slab.z_lo, a->slab.z_hi);
       json_number(out, "%.6g", a->phi);
@@ -564,6 +566,8 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
                "%lu held (rebound = %s)\n", (unsigned long)p.released,
           (unsigned long)p.left, (unsigned long)adem_world_get_view(w).n,
           adem_rebound_name(cfg->deposit.rebound));
+  fprintf(out, "  in flight at the end        %lu (touching nothing)\n",
+          (unsigned long)p.in_flight);
   if (a->slab_ok) {
     fprintf(out, "  bulk slab                   %.4g m <= z <= %.4g m (%lu particles)\n",
             a->slab.z_lo, a->slab.z_hi, (unsigned long)a->zstats.n_in_slab);

@@ -69,6 +69,7 @@ static const key_def keys[] = {
   { "rest_window", T_DOUBLE, F(deposit.rest_window), "s", "quiet time that means at rest; 0: 100 oscillation periods", NULL },
   { "rest_energy_fraction", T_DOUBLE, F(deposit.rest_energy_fraction), "", "at rest when kinetic energy < this * N m U0^2 / 2 (1e-6)", NULL },
   { "rebound", T_CHOICE, F(deposit.rebound), "", "a sphere that rises above the release height: remove (it leaves: an open top, default), rerelease (put back at once at the release height, moving down at U0) or lid (reflected, speed kept)", rebound_rules },
+  { "rest_in_flight", T_DOUBLE, F(deposit.rest_in_flight), "", "at rest only while at most this fraction of the spheres touch nothing (in flight); 0: all must have landed (0.01)", NULL },
   { "time_limit", T_DOUBLE, F(deposit.time_limit), "s", "simulated time at which the run stops anyway; 0: 2 (N interval + H/U0) + 10 windows + 4 (2 H/g)^(1/2)", NULL },
   { "seed", T_ULONG, F(deposit.seed), "", "seed of the random generator (1)", NULL },
   { "skin", T_DOUBLE, F(world.skin), "m", "Verlet skin of the pair list; 0: 0.1 r_p", NULL },

@@ -17,8 +17,8 @@
  *     its vertical velocity reversed, its speed kept).  The numbers of
  *     spheres that left, were re-released and were reflected are reported.
  *   - The run ends when all N are released and the bed is at rest, or at
- *     the time limit.  At rest (physics.md 8): no sphere is in flight
- *     (every one touches another or the substrate), and since the last
+ *     the time limit.  At rest (physics.md 8): at most rest_in_flight of
+ *     the spheres are in flight (touch nothing), and since the last
  *     release, for rest_window seconds no contact has been made or broken
  *     and none has reached a sliding, rolling or twisting limit -- or,
  *     whichever comes first, the total kinetic energy is below
@@ -81,6 +81,11 @@ typedef struct adem_deposit_def {
                                   Default 0 */
   double rest_energy_fraction; /* kinetic-energy rest threshold, as a fraction of
                                   N m U0^2 / 2, >= 0. Default 1e-6 (physics.md 8) */
+  double rest_in_flight;       /* the bed is at rest only while at most this
+                                  fraction of the spheres it holds touch
+                                  nothing (are in flight), in [0, 1]; 0: every
+                                  sphere must have landed. Default 0.01
+                                  [decided here: doc chapter 8] */
   double time_limit;           /* simulated time at which the run stops anyway, s;
                                   0 means 2 (N release_interval + H/U0) + 10
                                   rest windows + 4 (2 H/g)^(1/2), the last
