@@ -339,8 +339,15 @@ static void lane_store(const block *k, int b, double dt, world_events *ev)
   s->F_n = k->F_n[b];
 }
 
-void world_eval_block(adem_world *w, long first, long last, double dt,
-                      world_events *ev)
+/*
+ * The slots list[first .. last) of the pair list (list NULL: the slots
+ * first .. last themselves).  With mark set, a slot that made an event
+ * marks both its particles' sleep records (sleep.c).  Inlined into its two
+ * callers, so that the plain pass keeps neither the indirection nor the
+ * marking.
+ */
+static inline void eval_block_of(adem_world *w, const size_t *list, long first,
+                                 long last, double dt, int mark, world_events *ev)
 {
   const jkr_table_layout table = jkr_table_get_layout(w->table);
   /* A lane needs a JKR pair (w > 0) pressed less than half the table's
@@ -355,7 +362,7 @@ void world_eval_block(adem_world *w, long first, long last, double dt,
 
   /* Gather: the slots to evaluate become lanes; the rest is done here. */
   for (q = first; q < last; q++) {
-    world_slot *s = &w->slots[q];
+    world_slot *s = &w->slots[list != NULL ? (long)list[q] : q];
     size_t i = s->i, j = s->j;
     double d[3], reach, limit, dist2 = world_slot_separation(w, s, d, &reach);
     if (dist2 < 0)
@@ -369,7 +376,10 @@ void world_eval_block(adem_world *w, long first, long last, double dt,
     limit = all != NULL ? limit_all
                         : s->pair.w == 0 ? -INFINITY : half_range * s->pair.delta_c;
     if (limit < reach && dist2 < (reach - limit) * (reach - limit)) {
+      size_t events = ev->made + ev->broken + ev->slips;
       world_eval_pair(w, s, d, sqrt(dist2), dt, ev);   /* one at a time */
+      if (mark && ev->made + ev->broken + ev->slips != events)
+        w->sleep[i].event = w->sleep[j].event = 1;
       continue;
     }
     k.slot[nb] = s;
@@ -401,6 +411,22 @@ void world_eval_block(adem_world *w, long first, long last, double dt,
   stage_roll(&k, nb, w->def.model.theta_crit, dt);
   stage_twist(&k, nb, w->def.model.mu_f, dt);
   stage_sum(&k, nb);
-  for (b = 0; b < nb; b++)
+  for (b = 0; b < nb; b++) {
+    size_t events = ev->made + ev->broken + ev->slips;
     lane_store(&k, b, dt, ev);
+    if (mark && ev->made + ev->broken + ev->slips != events)
+      w->sleep[k.slot[b]->i].event = w->sleep[k.slot[b]->j].event = 1;
+  }
+}
+
+void world_eval_block(adem_world *w, long first, long last, double dt,
+                      world_events *ev)
+{
+  eval_block_of(w, NULL, first, last, dt, 0, ev);
+}
+
+void world_eval_block_list(adem_world *w, const size_t *list, long first,
+                           long last, double dt, world_events *ev)
+{
+  eval_block_of(w, list, first, last, dt, 1, ev);
 }

@@ -314,65 +314,53 @@ static void kick_range(adem_world *w, double half_dt, long lo, long hi)
   }
 }
 
+/* Step 5 on particle p, events added into *ev: sum its slots in order,
+   add its wall contact and gravity. */
+static inline void gather_particle(adem_world *w, double dt, long p,
+                                   world_events *ev)
+{
+  double F[3], T[3];
+  int c;
+  world_sum_slots(w, (size_t)p, F, T);
+  if (w->def.wall) {
+    world_slot *s = &w->wall[p];
+    double gap = w->x[2][p] - w->r[p] - w->def.z_wall;
+    if (s->h.in_contact || gap <= 0) {
+      adem_contact_geom g;
+      double x[3], v[3], om[3];
+      for (c = 0; c < 3; c++) {
+        x[c] = w->x[c][p];
+        v[c] = w->v[c][p];
+        om[c] = w->omega[c][p];
+      }
+      adem_contact_geom_wall(x, v, om, w->r[p], w->def.z_wall, &g);
+      eval_slot(w, s, &g, dt, ev);
+      for (c = 0; c < 3; c++) {
+        F[c] += s->F_i[c];
+        T[c] += s->T_i[c];
+      }
+    } else {
+      s->delta = -gap;
+    }
+  }
+  F[2] -= w->m[p] * w->def.gravity;
+  for (c = 0; c < 3; c++) {
+    w->force[c][p] = F[c];
+    w->torque[c][p] = T[c];
+  }
+}
+
 /*
- * Step 5 on particles [lo, hi), events added into *ev: per particle, sum
- * its slots in order, add wall and gravity; then, if kick is set, step 6
- * on the same particles, whose forces it has just summed (nothing in step
- * 5 reads a velocity after the particle's own wall contact).
+ * Step 5 on particles [lo, hi); then, if kick is set, step 6 on the same
+ * particles, whose forces it has just summed (nothing in step 5 reads a
+ * velocity after the particle's own wall contact).
  */
 static inline void gather_range(adem_world *w, double dt, int kick, long lo, long hi,
                                 world_events *ev)
 {
-  const world_slot *slots = w->slots;
-  const size_t *csr_start = w->csr_start, *csr_entry = w->csr_entry;
   long p;
-  for (p = lo; p < hi; p++) {
-    double F[3] = { 0, 0, 0 }, T[3] = { 0, 0, 0 };
-    size_t e;
-    int c;
-    /* [doc:gather-sum] */
-    for (e = csr_start[p]; e < csr_start[p + 1]; e++) {
-      const world_slot *s = &slots[csr_entry[e] >> 1];
-      /* role 0: p is i; role 1: p is j, and Newton's third law gives it
-         -F_i.  Written without a branch: which role comes next is as
-         good as random, and a mispredicted branch costs more than the
-         multiplication by +-1, which is exact. */
-      size_t role = csr_entry[e] & 1;
-      const double sign = role ? -1.0 : 1.0;
-      const double *T_p = role ? s->T_j : s->T_i;
-      for (c = 0; c < 3; c++) {
-        F[c] += sign * s->F_i[c];
-        T[c] += T_p[c];
-      }
-    }
-    /* [/doc:gather-sum] */
-    if (w->def.wall) {
-      world_slot *s = &w->wall[p];
-      double gap = w->x[2][p] - w->r[p] - w->def.z_wall;
-      if (s->h.in_contact || gap <= 0) {
-        adem_contact_geom g;
-        double x[3], v[3], om[3];
-        for (c = 0; c < 3; c++) {
-          x[c] = w->x[c][p];
-          v[c] = w->v[c][p];
-          om[c] = w->omega[c][p];
-        }
-        adem_contact_geom_wall(x, v, om, w->r[p], w->def.z_wall, &g);
-        eval_slot(w, s, &g, dt, ev);
-        for (c = 0; c < 3; c++) {
-          F[c] += s->F_i[c];
-          T[c] += s->T_i[c];
-        }
-      } else {
-        s->delta = -gap;
-      }
-    }
-    F[2] -= w->m[p] * w->def.gravity;
-    for (c = 0; c < 3; c++) {
-      w->force[c][p] = F[c];
-      w->torque[c][p] = T[c];
-    }
-  }
+  for (p = lo; p < hi; p++)
+    gather_particle(w, dt, p, ev);
   if (kick)
     kick_range(w, 0.5 * dt, lo, hi);
 }
@@ -535,6 +523,63 @@ ADEM_HOT static adem_status run_threaded(adem_world *w, size_t n_steps, int thre
 /* [/doc:run-threaded] */
 #endif
 
+/* kick_range() on particle p alone, the same arithmetic. */
+static inline void kick_one(adem_world *w, double half_dt, size_t p)
+{
+  int c;
+  for (c = 0; c < 3; c++) {
+    w->v[c][p] += w->force[c][p] * w->inv_m[p] * half_dt;
+    w->omega[c][p] += w->torque[c][p] * w->inv_I[p] * half_dt;
+  }
+}
+
+/* [doc:step-sleeping] */
+/*
+ * One step with sleeping (def.sleep = 1; sleep.c): the steps of the loop
+ * in adem_integrate_run() on the awake particles and the active slots
+ * only, the same arithmetic on each.  A sleeping particle is neither
+ * kicked nor drifted, and a slot between two sleeping particles keeps the
+ * forces of its last evaluation (neither has moved since).  A slot's
+ * events mark both its particles, for the sleep and wake tests.
+ */
+ADEM_HOT static adem_status step_sleeping(adem_world *w, double dt, adem_error *err)
+{
+  world_events ev = { 0, 0, 0 };
+  size_t a, k, rebuilds = w->stats.rebuilds;
+  adem_status status;
+  if (w->sleep_dirty && world_sleep_lists(w))
+    return adem_error_set(err, ADEM_ENOMEM, "out of memory listing the awake particles");
+  for (a = 0; a < w->n_awake; a++) {                  /* steps 1, 2 */
+    size_t p = w->awake[a];
+    kick_one(w, 0.5 * dt, p);
+    drift(w->x[0], w->v[0], dt, w->def.L_x, (long)p, (long)p + 1);
+    drift(w->x[1], w->v[1], dt, w->def.L_y, (long)p, (long)p + 1);
+    drift(w->x[2], w->v[2], dt, 0, (long)p, (long)p + 1);
+  }
+  if ((status = rebuild_if_needed(w, err)))          /* step 3 */
+    return status;
+  if (w->stats.rebuilds != rebuilds && world_sleep_lists(w))
+    return adem_error_set(err, ADEM_ENOMEM, "out of memory listing the awake particles");
+  for (k = 0; k < w->n_active; k += BLOCK) {          /* step 4 */
+    size_t last = k + BLOCK < w->n_active ? k + BLOCK : w->n_active;
+    world_eval_block_list(w, w->active, (long)k, (long)last, dt, &ev);
+  }
+  for (a = 0; a < w->n_awake; a++) {                  /* steps 5, 6 */
+    long p = (long)w->awake[a];
+    size_t events = ev.made + ev.broken + ev.slips;
+    gather_particle(w, dt, p, &ev);
+    if (ev.made + ev.broken + ev.slips != events)
+      w->sleep[p].event = 1;
+    kick_one(w, 0.5 * dt, (size_t)p);
+  }
+  w->stats.made += ev.made;
+  w->stats.broken += ev.broken;
+  w->stats.slips += ev.slips;
+  world_sleep_update(w);
+  return ADEM_OK;
+}
+/* [/doc:step-sleeping] */
+
 adem_status adem_integrate_run(adem_world *world, size_t n_steps, adem_error *err)
 {
   adem_world *w = world;
@@ -552,6 +597,15 @@ adem_status adem_integrate_run(adem_world *world, size_t n_steps, adem_error *er
     w->forces_valid = 1;
   } else if (w->need_rebuild && (status = world_rebuild(w, err))) {
     return status;
+  }
+  if (w->def.sleep) {
+    for (step = 0; step < n_steps; step++) {
+      if ((status = step_sleeping(w, dt, err)))
+        return status;
+      w->steps++;
+      w->time = (double)w->steps * dt;
+    }
+    return adem_error_clear(err);
   }
 #ifdef _OPENMP
   if (n_steps > 0 && run_threads(w) > 1)

@@ -45,6 +45,10 @@ adem_world_def adem_world_def_default(void)
   d.skin = 0;                 /* 0.1 r_max */
   d.threads = 0;
   d.unchecked_dt = 0;
+  d.sleep = 0;
+  d.sleep_speed = 0.05;       /* [decided here]: doc chapter 7 */
+  d.sleep_force = 0.05;
+  d.sleep_window = 20;
   return d;
 }
 
@@ -100,6 +104,22 @@ adem_status world_def_check_fields(const adem_world_def *def, adem_error *err)
   if (def->unchecked_dt != 0 && def->unchecked_dt != 1)
     return adem_error_set(err, ADEM_EINVAL, "unchecked_dt = %d is out of range: "
                           "it must be 0 or 1", def->unchecked_dt);
+  if (def->sleep != 0 && def->sleep != 1)
+    return adem_error_set(err, ADEM_EINVAL, "sleep = %d is out of range: it must "
+                          "be 0 (every sphere stepped) or 1 (settled spheres "
+                          "sleep)", def->sleep);
+  if (!finite_positive(def->sleep_speed))
+    return adem_error_set(err, ADEM_EINVAL, "sleep_speed = %g is out of range: "
+                          "the speed threshold (a fraction of U0) must be > 0 "
+                          "and finite", def->sleep_speed);
+  if (!finite_positive(def->sleep_force))
+    return adem_error_set(err, ADEM_EINVAL, "sleep_force = %g is out of range: "
+                          "the force threshold (a fraction of F_C) must be > 0 "
+                          "and finite", def->sleep_force);
+  if (!(def->sleep_window >= 1 && def->sleep_window < 1e9))
+    return adem_error_set(err, ADEM_EINVAL, "sleep_window = %g is out of range: "
+                          "the quiet time before sleeping (in contact times T) "
+                          "must be in [1, 1e9]", def->sleep_window);
   return adem_error_clear(err);
 }
 
@@ -152,6 +172,9 @@ static void free_particles(adem_world *w)
   free(w->inv_m);
   free(w->inv_I);
   free(w->wall);
+  free(w->sleep);
+  free(w->awake);
+  free(w->boundary);
 }
 
 void adem_world_free(adem_world *world)
@@ -161,6 +184,7 @@ void adem_world_free(adem_world *world)
   free_particles(world);
   free(world->slots);
   free(world->slots_spare);
+  free(world->active);
   free(world->csr_start);
   free(world->csr_entry);
   adem_cells_free(world->cells);
@@ -214,6 +238,7 @@ adem_world *adem_world_alloc(const adem_world_def *def, adem_error *err)
     return NULL;
   }
   w->need_rebuild = 1;
+  world_sleep_init(w);
   adem_error_clear(err);
   return w;
 }
@@ -280,6 +305,7 @@ static adem_status reserve_particles(adem_world *w, size_t need, int exact)
   ok = ok && grow((void **)&w->inv_m, sizeof(double), cap);
   ok = ok && grow((void **)&w->inv_I, sizeof(double), cap);
   ok = ok && grow((void **)&w->wall, sizeof(world_slot), cap);
+  ok = ok && grow((void **)&w->sleep, sizeof(world_sleep), cap);
   if (!ok)
     return ADEM_ENOMEM;
   w->cap = cap;
@@ -287,7 +313,8 @@ static adem_status reserve_particles(adem_world *w, size_t need, int exact)
 }
 
 /* Bytes a particle takes in the arrays reserve_particles() grows. */
-#define PARTICLE_BYTES (19 * sizeof(double) + sizeof(world_slot))
+#define PARTICLE_BYTES (19 * sizeof(double) + sizeof(world_slot) + \
+                        sizeof(world_sleep))
 
 adem_status adem_world_reserve(adem_world *world, size_t n, adem_error *err)
 {
@@ -367,6 +394,9 @@ adem_status adem_world_add(adem_world *world, const double x[3],
   adem_jkr_pair_wall(r, &w->def.material, &w->def.wall_material,
                      world_def_wall_w(&w->def),
                      &s->pair, NULL);
+  memset(&w->sleep[i], 0, sizeof w->sleep[i]);
+  w->sleep[i].quiet_since = w->steps;
+  w->sleep_dirty = 1;
   w->n = i + 1;
   place(w, i, x, v, omega);
   w->need_rebuild = 1;
@@ -405,6 +435,8 @@ adem_status adem_world_set_particle(adem_world *world, size_t i,
     return status;
   if ((status = check_state(w, x, v, omega, err)))
     return status;
+  if (w->sleep[i].asleep)
+    world_sleep_wake(w, i);
   for (k = 0; k < w->n_slots; k++)
     if (w->slots[k].i == i || w->slots[k].j == i)
       drop_contact(w, &w->slots[k]);
@@ -425,6 +457,8 @@ adem_status adem_world_set_velocity(adem_world *world, size_t i,
     return adem_error_set(err, ADEM_EINVAL, "velocity of particle %lu is not "
                           "finite: v = (%g, %g, %g)", (unsigned long)i, v[0],
                           v[1], v[2]);
+  if (world->sleep[i].asleep)
+    world_sleep_wake(world, i);
   for (c = 0; c < 3; c++)
     world->v[c][i] = v[c];
   return adem_error_clear(err);
@@ -447,6 +481,7 @@ static void move_particle(adem_world *w, size_t dst, size_t src)
   w->inv_I[dst] = w->inv_I[src];
   w->wall[dst] = w->wall[src];
   w->wall[dst].i = dst;
+  w->sleep[dst] = w->sleep[src];
 }
 
 adem_status adem_world_remove(adem_world *world, size_t i, adem_error *err)
@@ -458,6 +493,8 @@ adem_status adem_world_remove(adem_world *world, size_t i, adem_error *err)
   int c;
   if ((status = check_index(w, i, err)))
     return status;
+  if (w->sleep[i].asleep)
+    world_sleep_wake(w, i);   /* and its sleeping contacts, which lose one */
   for (c = 0; c < 3; c++) {
     v2 += w->v[c][i] * w->v[c][i];
     w2 += w->omega[c][i] * w->omega[c][i];
@@ -486,6 +523,7 @@ adem_status adem_world_remove(adem_world *world, size_t i, adem_error *err)
     move_particle(w, p - 1, p);
   w->n--;
   w->need_rebuild = 1;
+  w->sleep_dirty = 1;
   return adem_error_clear(err);
 }
 
@@ -609,6 +647,7 @@ adem_status world_rebuild(adem_world *w, adem_error *err)
   w->n_slots = n_pairs;
   w->stats.rebuilds++;
   w->need_rebuild = 0;
+  w->sleep_dirty = 1;   /* slot indices changed */
   if (build_csr(w))
     return adem_error_set(err, ADEM_ENOMEM, "out of memory indexing the pair list");
   return ADEM_OK;
@@ -714,12 +753,21 @@ adem_world_energy adem_world_get_energy(const adem_world *world)
   e.dissipated_rolling = diss[DISS_ROLLING];
   e.dissipated_twisting = diss[DISS_TWISTING];
   e.dissipated_make_break = diss[DISS_MAKE_BREAK];
+  e.frozen = w->frozen;
   e.removed = w->removed;
   e.total = e.kinetic_trans + e.kinetic_rot + e.potential + e.elastic_normal +
             e.elastic_tangential + e.dissipated_damping + e.dissipated_sliding +
             e.dissipated_rolling + e.dissipated_twisting +
-            e.dissipated_make_break + e.removed;
+            e.dissipated_make_break + e.frozen + e.removed;
   return e;
+}
+
+size_t adem_world_asleep(const adem_world *world) { return world->n_asleep; }
+size_t adem_world_wakeups(const adem_world *world) { return world->wakeups; }
+
+int adem_world_is_asleep(const adem_world *world, size_t i)
+{
+  return i < world->n && world->sleep[i].asleep;
 }
 
 void adem_world_momentum(const adem_world *world, double p[3])
@@ -749,6 +797,9 @@ void world_save(const adem_world *w, void *writer)
   blob_put(b, &w->stats, sizeof w->stats);
   blob_put(b, w->diss_retired, sizeof w->diss_retired);
   blob_put(b, &w->removed, sizeof w->removed);
+  blob_put(b, &w->frozen, sizeof w->frozen);
+  blob_put(b, &w->n_asleep, sizeof w->n_asleep);
+  blob_put(b, &w->wakeups, sizeof w->wakeups);
   for (c = 0; c < 3; c++) {
     blob_put(b, w->x[c], w->n * sizeof(double));
     blob_put(b, w->v[c], w->n * sizeof(double));
@@ -758,6 +809,7 @@ void world_save(const adem_world *w, void *writer)
   }
   blob_put(b, w->r, w->n * sizeof(double));
   blob_put(b, w->wall, w->n * sizeof(world_slot));
+  blob_put(b, w->sleep, w->n * sizeof(world_sleep));
   blob_put(b, w->slots, w->n_slots * sizeof(world_slot));
 }
 
@@ -787,7 +839,10 @@ adem_status world_load(adem_world *w, void *reader, adem_error *err)
        blob_get(b, &w->forces_valid, sizeof w->forces_valid) &&
        blob_get(b, &w->stats, sizeof w->stats) &&
        blob_get(b, w->diss_retired, sizeof w->diss_retired) &&
-       blob_get(b, &w->removed, sizeof w->removed);
+       blob_get(b, &w->removed, sizeof w->removed) &&
+       blob_get(b, &w->frozen, sizeof w->frozen) &&
+       blob_get(b, &w->n_asleep, sizeof w->n_asleep) &&
+       blob_get(b, &w->wakeups, sizeof w->wakeups);
   for (c = 0; ok && c < 3; c++)
     ok = blob_get(b, w->x[c], n * sizeof(double)) &&
          blob_get(b, w->v[c], n * sizeof(double)) &&
@@ -796,6 +851,7 @@ adem_status world_load(adem_world *w, void *reader, adem_error *err)
          blob_get(b, w->torque[c], n * sizeof(double));
   ok = ok && blob_get(b, w->r, n * sizeof(double)) &&
        blob_get(b, w->wall, n * sizeof(world_slot)) &&
+       blob_get(b, w->sleep, n * sizeof(world_sleep)) &&
        blob_get(b, w->slots, n_slots * sizeof(world_slot));
   if (!ok)
     return adem_error_set(err, ADEM_EFORMAT, "checkpoint truncated in the world state");
@@ -819,5 +875,6 @@ adem_status world_load(adem_world *w, void *reader, adem_error *err)
   w->n = n;
   w->n_slots = n_slots;
   w->need_rebuild = 1;
+  w->sleep_dirty = 1;
   return ADEM_OK;
 }

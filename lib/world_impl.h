@@ -45,6 +45,17 @@ typedef struct world_slot {
   double diss[DISS_KINDS];     /* cumulative dissipation, J */
 } world_slot;
 
+/* A particle's sleeping state (sleep.c; used only with def.sleep = 1). */
+typedef struct world_sleep {
+  double F_ref[3], T_ref[3];   /* awake: its force (N) and torque (N m) when
+                                  its quiet time began; asleep: when it fell
+                                  asleep */
+  size_t quiet_since;          /* the step its quiet time began */
+  unsigned char asleep;        /* 1: not moved; its sleeping pairs not evaluated */
+  unsigned char event;         /* a contact of it was made, broke or slipped
+                                  in this step */
+} world_sleep;
+
 struct adem_world {
   adem_world_def def;          /* dt resolved */
   adem_jkr_table *table;
@@ -73,7 +84,38 @@ struct adem_world {
                                   pairs are recomputed when asked) */
   double diss_retired[DISS_KINDS]; /* dissipation of slots that left the list */
   double removed;              /* energy of contacts dropped by set_particle */
+
+  /* Sleeping (sleep.c), with def.sleep = 1. */
+  world_sleep *sleep;          /* n of them */
+  size_t n_asleep, wakeups;
+  double frozen;               /* kinetic energy zeroed by falling asleep, J */
+  double sleep_v2, sleep_F2, sleep_T2; /* thresholds, squared: (m/s)^2,
+                                  N^2, (N m)^2 */
+  size_t sleep_steps;          /* quiet steps before sleeping */
+  int sleep_dirty;             /* the lists below are out of date */
+  size_t *awake, n_awake, cap_awake;         /* awake particles, in order */
+  size_t *boundary, n_boundary, cap_boundary; /* sleeping particles with an
+                                                active slot, in order */
+  size_t *active, n_active, cap_active;      /* slots with an awake particle */
 };
+
+/* sleep.c: the thresholds for world w (at allocation). */
+void world_sleep_init(adem_world *w);
+
+/* sleep.c: brings the awake, boundary and active lists up to date.
+   ADEM_ENOMEM if they cannot grow. */
+adem_status world_sleep_lists(adem_world *w);
+
+/*
+ * sleep.c, after a step's forces (the lists current): for each sleeping
+ * particle on the boundary, whether an event of its contacts or the force
+ * on it now wakes it; for each awake particle, whether it stays awake or
+ * falls asleep.  Clears the particles' event flags.
+ */
+void world_sleep_update(adem_world *w);
+
+/* sleep.c: wakes particle p (and its sleeping contacts). */
+void world_sleep_wake(adem_world *w, size_t p);
 
 /* The work of adhesion of the sphere-wall pair (def->wall_w < 0: model.w). */
 static inline double world_def_wall_w(const adem_world_def *def)
@@ -138,6 +180,39 @@ static inline double world_slot_separation(const adem_world *w, world_slot *s,
 }
 
 /*
+ * The sum of particle p's pair slots, in slot order (csr_entry): the force
+ * F and torque T they exerted on it at their last evaluation.  Shared by
+ * the gather step (integrate.c) and the wake-up of a sleeping particle
+ * (sleep.c), so that both add the same numbers in the same order.
+ */
+static inline void world_sum_slots(const adem_world *w, size_t p, double F[3],
+                                   double T[3])
+{
+  const world_slot *slots = w->slots;
+  const size_t *csr_entry = w->csr_entry;
+  size_t e;
+  int c;
+  for (c = 0; c < 3; c++)
+    F[c] = T[c] = 0;
+  /* [doc:gather-sum] */
+  for (e = w->csr_start[p]; e < w->csr_start[p + 1]; e++) {
+    const world_slot *s = &slots[csr_entry[e] >> 1];
+    /* role 0: p is i; role 1: p is j, and Newton's third law gives it
+       -F_i.  Written without a branch: which role comes next is as good
+       as random, and a mispredicted branch costs more than the
+       multiplication by +-1, which is exact. */
+    size_t role = csr_entry[e] & 1;
+    const double sign = role ? -1.0 : 1.0;
+    const double *T_p = role ? s->T_j : s->T_i;
+    for (c = 0; c < 3; c++) {
+      F[c] += sign * s->F_i[c];
+      T[c] += T_p[c];
+    }
+  }
+  /* [/doc:gather-sum] */
+}
+
+/*
  * integrate.c: evaluates slot s (a pair of spheres at separation d = x_j -
  * x_i, nearest image, of length dist > 0) one contact at a time, updating
  * its history, forces and dissipation, and counts its events into *ev.
@@ -154,5 +229,13 @@ void world_eval_pair(const adem_world *w, world_slot *s, const double d[3],
 #define BLOCK 32
 void world_eval_block(adem_world *w, long first, long last, double dt,
                       world_events *ev);
+
+/*
+ * The same on the slots list[first .. last) (last - first <= BLOCK), and
+ * a slot that made an event marks its particles' sleep records (the
+ * sleeping step, integrate.c).
+ */
+void world_eval_block_list(adem_world *w, const size_t *list, long first,
+                           long last, double dt, world_events *ev);
 
 #endif /* ADEM_WORLD_IMPL_H */

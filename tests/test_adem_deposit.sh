@@ -234,6 +234,10 @@ done <<'EOF'
 2 | rest_energy_fraction=-1      | rest_energy_fraction = -1 is out of range
 2 | time_limit=-1                | time_limit = -1 is out of range
 2 | rest_in_flight=1.5           | rest_in_flight = 1.5 is out of range | [0, 1]
+2 | sleep=2                      | sleep = 2 is out of range | 0 (every sphere stepped) or 1
+2 | sleep_speed=0                | sleep_speed = 0 is out of range | > 0
+2 | sleep_force=-1               | sleep_force = -1 is out of range | > 0
+2 | sleep_window=0.5             | sleep_window = 0.5 is out of range | [1, 1e9]
 2 | skin=-1                      | skin = -1 is out of range
 2 | checkpoint_seconds=-1        | checkpoint_seconds = -1 is out of range
 # impossible combinations, and values double precision cannot carry

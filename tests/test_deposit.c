@@ -130,7 +130,8 @@ START_TEST(test_checkpoint_bitwise)
 {
   /* Stop at an odd step (mid release interval, mid check period), save,
      throw the run away, load, finish: the same final state, bit for bit,
-     as the run never interrupted. */
+     as the run never interrupted.  Without sleeping (_i = 0) and with it
+     (_i = 1: the sleep state is part of the checkpoint). */
   adem_world_def w;
   adem_deposit_def d;
   adem_deposit *a, *b, *c;
@@ -141,11 +142,14 @@ START_TEST(test_checkpoint_bitwise)
   int k;
   small_case(&w, &d);
   w.threads = 1;
+  w.sleep = _i;
   d.N = 80;
   d.H = 25e-6;
   d.seed = 2385;
   a = adem_deposit_alloc(&w, &d, &err);
   run_to_end(a);
+  if (_i)
+    ck_assert_uint_gt(adem_world_asleep(adem_deposit_world_const(a)), 0);
 
   b = adem_deposit_alloc(&w, &d, &err);
   ck_assert_int_eq(adem_deposit_advance(b, 23457, &err), ADEM_OK);
@@ -392,6 +396,65 @@ START_TEST(test_rebound_default_and_names)
 }
 END_TEST
 
+/*
+ * Sleeping (world.h, sleep = 1): a small bed deposited with sleeping on
+ * ends mostly asleep; its sleeping spheres do not move; a sphere dropped
+ * onto the highest one wakes it (and the spheres it touches), and the
+ * energy the sleepers had is booked as frozen.
+ */
+START_TEST(test_sleep_and_wake)
+{
+  adem_world_def wd;
+  adem_deposit_def d;
+  adem_deposit *dep;
+  adem_world *w;
+  adem_world_view view;
+  adem_error err;
+  size_t n, k, top = 0, asleep, wakeups;
+  double *z0, x[3], v[3] = { 0, 0, -0.5 };
+  small_case(&wd, &d);
+  wd.threads = 1;
+  wd.sleep = 1;
+  d.N = 60;
+  d.H = 25e-6;
+  d.seed = 77;
+  dep = adem_deposit_alloc(&wd, &d, &err);
+  ck_assert_msg(dep != NULL, "%s", err.message);
+  run_to_end(dep);
+  w = adem_deposit_world(dep);
+  view = adem_world_get_view(w);
+  n = view.n;
+  asleep = adem_world_asleep(w);
+  ck_assert_msg(asleep >= n / 2, "%zu of %zu asleep", asleep, n);
+  ck_assert(adem_world_get_energy(w).frozen > 0);
+  /* the sleepers stay where they are, to the bit */
+  z0 = malloc(n * sizeof *z0);
+  for (k = 0; k < n; k++) {
+    z0[k] = view.x[2][k];
+    if (view.x[2][k] > view.x[2][top] && adem_world_is_asleep(w, k))
+      top = k;
+  }
+  ck_assert(adem_world_is_asleep(w, top));
+  ck_assert_int_eq(adem_integrate_run(w, 200, &err), ADEM_OK);
+  view = adem_world_get_view(w);
+  for (k = 0; k < n; k++)
+    if (adem_world_is_asleep(w, k))
+      ck_assert(view.x[2][k] == z0[k]);
+  /* a sphere dropped onto the highest sleeper wakes it */
+  wakeups = adem_world_wakeups(w);
+  x[0] = view.x[0][top];
+  x[1] = view.x[1][top];
+  x[2] = view.x[2][top] + 2.2 * view.r[top];
+  ck_assert_int_eq(adem_world_add(w, x, v, NULL, view.r[top], &err), ADEM_OK);
+  for (k = 0; k < 40 && adem_world_is_asleep(w, top); k++)
+    ck_assert_int_eq(adem_integrate_run(w, 100, &err), ADEM_OK);
+  ck_assert_msg(!adem_world_is_asleep(w, top), "the sphere hit is still asleep");
+  ck_assert_uint_gt(adem_world_wakeups(w), wakeups);
+  free(z0);
+  adem_deposit_free(dep);
+}
+END_TEST
+
 static Suite *deposit_suite(void)
 {
   Suite *s = suite_create("deposit");
@@ -404,7 +467,8 @@ static Suite *deposit_suite(void)
   tcase_set_timeout(runs, 240);
   tcase_add_test(tc, test_validation);
   tcase_add_test(tc, test_resolve_and_adhesion_number);
-  tcase_add_test(tc, test_checkpoint_bitwise);
+  tcase_add_loop_test(tc, test_checkpoint_bitwise, 0, 2);
+  tcase_add_test(tc, test_sleep_and_wake);
   tcase_add_test(tc, test_checkpoint_refused);
   tcase_add_test(tc, test_rebound_remove);
   tcase_add_test(tc, test_rebound_rerelease);

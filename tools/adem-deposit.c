@@ -547,6 +547,9 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
             (unsigned long)s.contacts, (unsigned long)s.wall_contacts);
     fprintf(out, "  \"rereleased\": %lu,\n  \"z_in_moves\": %lu,\n  \"z_in\": %.6g,\n",
             (unsigned long)p.rereleased, (unsigned long)p.z_in_moves, p.z_in);
+    fprintf(out, "  \"sleep\": %d,\n  \"asleep\": %lu,\n  \"wakeups\": %lu,\n",
+            cfg->world.sleep, (unsigned long)adem_world_asleep(w),
+            (unsigned long)adem_world_wakeups(w));
     fprintf(out, "  \"wall_time\": %.3f,\n  \"particle_steps_per_second\": %.4g,\n",
             wall_time, rate);
     fprintf(out, "  \"threads\": %d\n}\n", threads);
@@ -585,6 +588,9 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
           (unsigned long)s.contacts, (unsigned long)s.wall_contacts);
   fprintf(out, "  re-released, reflected      %lu, %lu\n", (unsigned long)p.rereleased,
           (unsigned long)p.reflected);
+  if (cfg->world.sleep)
+    fprintf(out, "  sleeping                    %lu asleep at the end, %lu wake-ups\n",
+            (unsigned long)adem_world_asleep(w), (unsigned long)adem_world_wakeups(w));
   fprintf(out, "  release height z_in         %.4g m (moved up %lu times)\n", p.z_in,
           (unsigned long)p.z_in_moves);
   fprintf(out, "  wall time                   %.1f s, %.3g particle-steps/s, %d thread(s)\n",

@@ -76,6 +76,26 @@ typedef struct adem_world_def {
                                tests; never for results. Default 0 */
   int threads;              /* OpenMP threads for this world; 0 = OpenMP's
                                default. Results do not depend on it. Default 0 */
+  /* Sleeping of settled spheres (doc chapter 7, "Sleeping"): a sphere
+     that touches something and has been quiet for sleep_window -- no
+     contact of it made, broken or slipped, speed and spin r below
+     sleep_speed U0, its force steady within sleep_force F_C -- is no
+     longer moved, and a contact between two sleeping spheres is no
+     longer evaluated.  It wakes when the force on it moves sleep_force
+     F_C away from its force when it fell asleep, or one of its contacts
+     is made, breaks or slips; its sleeping contacts wake with it. */
+  int sleep;                /* 1: sleeping on (steps then run on one thread);
+                               0: every sphere is stepped. Default 0 */
+  double sleep_speed;       /* speed threshold as a fraction of U0, > 0.
+                               Default 0.05 [decided here] */
+  double sleep_force;       /* force threshold as a fraction of the pull-off
+                               force F_C of two r_max spheres (the weight
+                               m g without adhesion), > 0; the torque's is
+                               this times F_C r_max. Default 0.05 */
+  double sleep_window;      /* quiet time before a sphere sleeps, in contact
+                               times T (physics.md 7: the smaller of the
+                               zero-load oscillation period and the Hertz
+                               time), > 0. Default 20 */
 } adem_world_def;
 /* [/doc:world-def] */
 
@@ -221,7 +241,7 @@ adem_world_stats adem_world_get_stats(const adem_world *world);
 
 /*
  * Energy bookkeeping (J).  kinetic + potential + elastic + dissipated +
- * removed is conserved by the equations of motion; its drift measures the
+ * frozen + removed is conserved by the equations of motion; its drift measures the
  * integration error.  Dissipation is integrated with the half-step
  * velocities of velocity Verlet, so it is exact to O(dt).
  */
@@ -236,6 +256,8 @@ typedef struct adem_world_energy {
   double dissipated_rolling;   /* irreversible rolling */
   double dissipated_twisting;  /* twisting slip */
   double dissipated_make_break;/* energy left in a contact when it breaks */
+  double frozen;            /* kinetic energy of spheres when they fell
+                               asleep (their velocities are zeroed) */
   double removed;           /* energy taken out of the world: stored energy of
                                contacts dropped by set_particle and remove,
                                and the kinetic and potential energy of
@@ -244,6 +266,13 @@ typedef struct adem_world_energy {
 } adem_world_energy;
 
 adem_world_energy adem_world_get_energy(const adem_world *world);
+
+/* Spheres asleep now (0 unless def.sleep = 1), and wake-ups so far. */
+size_t adem_world_asleep(const adem_world *world);
+size_t adem_world_wakeups(const adem_world *world);
+
+/* 1 if particle i (< n) is asleep, else 0. */
+int adem_world_is_asleep(const adem_world *world, size_t i);
 
 /* Total linear momentum sum m v (kg m/s). */
 void adem_world_momentum(const adem_world *world, double p[3]);

@@ -1,0 +1,243 @@
+/*
+ * sleep.c -- sleeping of settled spheres (adem_world_def.sleep; doc
+ * chapter 7, "Sleeping").
+ *
+ * A deposited bed is held by its adhesive necks: once a sphere has landed
+ * and its contacts stopped changing, stepping it again only rocks it
+ * elastically on its springs.  With sleep = 1 such a sphere is put to
+ * sleep: its velocity and spin are zeroed (their kinetic energy is booked
+ * as frozen), it is no longer kicked or drifted, and a pair slot between
+ * two sleeping spheres is no longer evaluated; its last forces stand.
+ *
+ * The technique is per-body sleeping with wake-up on contact, as in rigid
+ * body engines (Box2D puts whole contact islands to sleep; adem puts single
+ * spheres to sleep, since a bed is one island that never rests while it
+ * receives spheres).  The criterion is adhesion-aware: a sphere sleeps
+ * when, for sleep_window contact times,
+ *
+ *   - it touches another sphere or the substrate,
+ *   - no contact of it was made, broke or slipped (sliding, rolling or
+ *     twisting limit),
+ *   - its speed and its spin times its radius stayed below sleep_speed U0,
+ *   - its total force stayed within sleep_force F_C of its value when the
+ *     quiet time began, and its torque within sleep_force F_C r_max (F_C
+ *     the pull-off force of two spheres: the scale
+ *     of the forces its necks carry, a thousand times its weight for the
+ *     defaults, so the weight of the spheres that land above it later does
+ *     not count as a change).
+ *
+ * A sleeping sphere wakes when a contact of it with an awake sphere is
+ * made, breaks or slips, or when the force or the torque on it moves more
+ * than those thresholds away from what it felt when it fell asleep; the
+ * sleeping
+ * spheres it touches wake with it (one layer: a wake-up spreads further
+ * only through the same tests).  Pairs of one awake and one sleeping
+ * sphere are evaluated every step.
+ *
+ * Lists: which particles are awake, which slots have an awake particle
+ * (the only ones evaluated), and which sleeping particles have such a slot
+ * (the boundary, whose forces are summed each step to test the wake-up).
+ * They are rebuilt when a particle falls asleep or wakes, and after a
+ * rebuild of the pair list, in index order, so that a run is reproducible
+ * bit for bit, and a checkpoint (which holds every particle's world_sleep)
+ * resumes exactly.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "adem/integrate.h"
+#include "world_impl.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+void world_sleep_init(adem_world *w)
+{
+  double T = 0, v = w->def.sleep_speed * w->def.U0, F;
+  adem_integrate_contact_time(&w->def, &T, NULL, NULL);
+  F = w->widest.F_c > 0 ? w->widest.F_c
+                        : w->def.material.rho * (4.0 / 3.0) * M_PI *
+                              pow(w->def.r_max, 3) * w->def.gravity;
+  F *= w->def.sleep_force;
+  w->sleep_v2 = v * v;
+  w->sleep_F2 = F * F;
+  w->sleep_T2 = F * F * w->def.r_max * w->def.r_max;
+  w->sleep_steps = (size_t)ceil(w->def.sleep_window * T / w->def.dt);
+  w->sleep_dirty = 1;
+}
+
+static int grow_list(size_t **list, size_t *cap, size_t need)
+{
+  size_t *p;
+  if (need <= *cap)
+    return 1;
+  p = realloc(*list, (need + need / 2 + 16) * sizeof *p);
+  if (p == NULL)
+    return 0;
+  *list = p;
+  *cap = need + need / 2 + 16;
+  return 1;
+}
+
+/* The other particle of the csr entry e of particle p. */
+static size_t partner(const adem_world *w, size_t e)
+{
+  const world_slot *s = &w->slots[w->csr_entry[e] >> 1];
+  return (w->csr_entry[e] & 1) ? s->i : s->j;
+}
+
+adem_status world_sleep_lists(adem_world *w)
+{
+  const world_sleep *z = w->sleep;
+  size_t p, k, e;
+  if (!grow_list(&w->awake, &w->cap_awake, w->n) ||
+      !grow_list(&w->boundary, &w->cap_boundary, w->n) ||
+      !grow_list(&w->active, &w->cap_active, w->n_slots))
+    return ADEM_ENOMEM;
+  w->n_awake = w->n_boundary = 0;
+  for (p = 0; p < w->n; p++) {
+    if (!z[p].asleep) {
+      w->awake[w->n_awake++] = p;
+      continue;
+    }
+    for (e = w->csr_start[p]; e < w->csr_start[p + 1]; e++)
+      if (!z[partner(w, e)].asleep) {
+        w->boundary[w->n_boundary++] = p;
+        break;
+      }
+  }
+  w->n_active = 0;
+  for (k = 0; k < w->n_slots; k++)
+    if (!z[w->slots[k].i].asleep || !z[w->slots[k].j].asleep)
+      w->active[w->n_active++] = k;
+  w->sleep_dirty = 0;
+  return ADEM_OK;
+}
+
+/* The force on sleeping particle p now: its slots, its frozen wall
+   contact and gravity (gather_particle()'s sum without the evaluation). */
+static void sleeper_force(const adem_world *w, size_t p, double F[3], double T[3])
+{
+  int c;
+  world_sum_slots(w, p, F, T);
+  if (w->def.wall && w->wall[p].h.in_contact)
+    for (c = 0; c < 3; c++) {
+      F[c] += w->wall[p].F_i[c];
+      T[c] += w->wall[p].T_i[c];
+    }
+  F[2] -= w->m[p] * w->def.gravity;
+}
+
+static double dist2(const double a[3], const double b[3])
+{
+  double d0 = a[0] - b[0], d1 = a[1] - b[1], d2 = a[2] - b[2];
+  return d0 * d0 + d1 * d1 + d2 * d2;
+}
+
+/* Wakes one particle; its force and torque become those it feels now (if
+   the pair list's index is current), for the next half kick. */
+static void wake_one(adem_world *w, size_t p)
+{
+  world_sleep *z = &w->sleep[p];
+  z->asleep = 0;
+  z->quiet_since = w->steps;
+  w->n_asleep--;
+  w->wakeups++;
+  w->sleep_dirty = 1;
+  if (!w->need_rebuild) {
+    double F[3], T[3];
+    int c;
+    sleeper_force(w, p, F, T);
+    for (c = 0; c < 3; c++) {
+      w->force[c][p] = z->F_ref[c] = F[c];
+      w->torque[c][p] = z->T_ref[c] = T[c];
+    }
+  }
+}
+
+void world_sleep_wake(adem_world *w, size_t p)
+{
+  size_t e, k;
+  if (!w->sleep[p].asleep)
+    return;
+  wake_one(w, p);
+  /* its sleeping contacts wake with it */
+  if (!w->need_rebuild) {
+    for (e = w->csr_start[p]; e < w->csr_start[p + 1]; e++) {
+      size_t q = partner(w, e);
+      if (w->slots[w->csr_entry[e] >> 1].h.in_contact && w->sleep[q].asleep)
+        wake_one(w, q);
+    }
+    return;
+  }
+  /* the index is out of date (particles added or removed): scan */
+  for (k = 0; k < w->n_slots; k++) {
+    const world_slot *s = &w->slots[k];
+    size_t q = s->i == p ? s->j : s->j == p ? s->i : p;
+    if (q != p && s->h.in_contact && w->sleep[q].asleep)
+      wake_one(w, q);
+  }
+}
+
+/* Does awake particle p touch anything (a pair or its wall in contact)? */
+static int touches(const adem_world *w, size_t p)
+{
+  size_t e;
+  if (w->def.wall && w->wall[p].h.in_contact)
+    return 1;
+  for (e = w->csr_start[p]; e < w->csr_start[p + 1]; e++)
+    if (w->slots[w->csr_entry[e] >> 1].h.in_contact)
+      return 1;
+  return 0;
+}
+
+void world_sleep_update(adem_world *w)
+{
+  size_t a, b;
+  /* the boundary first: wake-ups are decided on this step's forces */
+  for (b = 0; b < w->n_boundary; b++) {
+    size_t q = w->boundary[b];
+    world_sleep *z = &w->sleep[q];
+    double F[3], T[3];
+    if (!z->asleep)
+      continue;   /* woken already, as a contact of another */
+    sleeper_force(w, q, F, T);
+    if (z->event || dist2(F, z->F_ref) > w->sleep_F2 ||
+        dist2(T, z->T_ref) > w->sleep_T2)
+      world_sleep_wake(w, q);
+    z->event = 0;
+  }
+  for (a = 0; a < w->n_awake; a++) {
+    size_t p = w->awake[a];
+    world_sleep *z = &w->sleep[p];
+    double F[3], T[3], v2 = 0, s2 = 0;
+    int c;
+    for (c = 0; c < 3; c++) {
+      F[c] = w->force[c][p];
+      T[c] = w->torque[c][p];
+      v2 += w->v[c][p] * w->v[c][p];
+      s2 += w->omega[c][p] * w->omega[c][p];
+    }
+    s2 *= w->r[p] * w->r[p];
+    if (z->event || v2 > w->sleep_v2 || s2 > w->sleep_v2 ||
+        dist2(F, z->F_ref) > w->sleep_F2 || dist2(T, z->T_ref) > w->sleep_T2 ||
+        !touches(w, p)) {
+      z->quiet_since = w->steps;
+      memcpy(z->F_ref, F, sizeof F);
+      memcpy(z->T_ref, T, sizeof T);
+    } else if (w->steps - z->quiet_since >= w->sleep_steps) {
+      /* asleep: what it still moved with is frozen out */
+      w->frozen += 0.5 * w->m[p] * v2 + 0.5 * s2 / (w->r[p] * w->r[p]) / w->inv_I[p];
+      for (c = 0; c < 3; c++)
+        w->v[c][p] = w->omega[c][p] = 0;
+      memcpy(z->F_ref, F, sizeof F);
+      memcpy(z->T_ref, T, sizeof T);
+      z->asleep = 1;
+      w->n_asleep++;
+      w->sleep_dirty = 1;
+    }
+    z->event = 0;
+  }
+}
