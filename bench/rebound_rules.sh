@@ -23,14 +23,15 @@ cases=()
 for U in 0.5 1 2 4 6 10; do cases+=("w0.1_r1_U${U}:U0=${U} w=1e-4"); done
 for U in 4 6 10; do cases+=("w30_r50_U${U}:U0=${U} r_p=50e-6"); done
 
+# seed by seed, so that a partial run has every case and rule once first
 specs=()
-for rule in $RULES; do
+for seed in $(seq 1 "$SEEDS"); do
   for c in "${cases[@]}"; do
-    name=${c%%:*} args=${c#*:} limit=""
-    if [ "$rule" != rerelease ]; then
-      case $name in *_r50_*) limit="time_limit=0.1" ;; *) limit="time_limit=8e-3" ;; esac
-    fi
-    for seed in $(seq 1 "$SEEDS"); do
+    for rule in $RULES; do
+      name=${c%%:*} args=${c#*:} limit=""
+      if [ "$rule" != rerelease ]; then
+        case $name in *_r50_*) limit="time_limit=0.1" ;; *) limit="time_limit=8e-3" ;; esac
+      fi
       specs+=("${name}_${rule}_s${seed}:${args} rebound=${rule} seed=${seed} ${limit}")
     done
   done

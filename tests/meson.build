@@ -116,3 +116,13 @@ test('failures', bash,
 test('adem-deposit', bash,
   args : [files('test_adem_deposit.sh'), adem_deposit_exe],
   suite : 'unit', timeout : 120)
+
+# adem-sweep (tools/adem-sweep.c, sweep.c): bad sweep files, each refused
+# with FILE:LINE, the key and the value, and nothing written; the
+# expansion; the aggregate's arithmetic by hand, with a stand-in
+# adem-deposit; small real sweeps (-j 2), runs at their time limit, kill -9
+# of the whole sweep then a rerun (bit for bit as uninterrupted), and with
+# MPI (-Dmpi), mpirun -n 2 against -j 1 (skipped without MPI or mpirun).
+test('adem-sweep', bash,
+  args : [files('test_adem_sweep.sh'), adem_sweep_exe, adem_deposit_exe],
+  suite : 'unit', timeout : 300)

@@ -50,3 +50,15 @@ adem_analyze_exe = executable('adem-analyze',
   'adem-analyze.c', 'h5in.c', 'h5out.c', cli_sources,
   dependencies : [adem_dep, hdf5_dep, gsl_dep, m_dep],
   install : true)
+
+# adem-sweep: parameter studies of adem-deposit runs (sweep.c reads and
+# expands the sweep file through config.c; every case is an adem-deposit
+# child process).  With MPI (-Dmpi, auto) the cases can be spread over
+# the ranks of mpirun; without it the same tool runs them with -j local
+# workers.
+mpi_dep = dependency('mpi', language : 'c', required : get_option('mpi'))
+adem_sweep_exe = executable('adem-sweep',
+  'adem-sweep.c', 'sweep.c', 'config.c', 'h5out.c', cli_sources,
+  c_args : mpi_dep.found() ? ['-DADEM_SWEEP_MPI'] : [],
+  dependencies : [adem_dep, hdf5_dep, m_dep, mpi_dep],
+  install : true)
