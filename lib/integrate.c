@@ -314,14 +314,16 @@ static void kick_range(adem_world *w, double half_dt, long lo, long hi)
   }
 }
 
-/* Step 5 on particle p, events added into *ev: sum its slots in order,
-   add its wall contact and gravity. */
-static inline void gather_particle(adem_world *w, double dt, long p,
-                                   world_events *ev)
+/* Step 5 on particle p, events added into *ev: sum its slots in order
+   (w's pair list and index, passed as read once), add its wall contact
+   and gravity. */
+static inline void gather_particle(adem_world *w, const world_slot *slots,
+                                   const size_t *csr_start, const size_t *csr_entry,
+                                   double dt, long p, world_events *ev)
 {
-  double F[3], T[3];
+  double F[3] = { 0, 0, 0 }, T[3] = { 0, 0, 0 };
   int c;
-  world_sum_slots(w, (size_t)p, F, T);
+  world_sum_slots(slots, csr_start, csr_entry, (size_t)p, F, T);
   if (w->def.wall) {
     world_slot *s = &w->wall[p];
     double gap = w->x[2][p] - w->r[p] - w->def.z_wall;
@@ -358,9 +360,11 @@ static inline void gather_particle(adem_world *w, double dt, long p,
 static inline void gather_range(adem_world *w, double dt, int kick, long lo, long hi,
                                 world_events *ev)
 {
+  const world_slot *slots = w->slots;
+  const size_t *csr_start = w->csr_start, *csr_entry = w->csr_entry;
   long p;
   for (p = lo; p < hi; p++)
-    gather_particle(w, dt, p, ev);
+    gather_particle(w, slots, csr_start, csr_entry, dt, p, ev);
   if (kick)
     kick_range(w, 0.5 * dt, lo, hi);
 }
@@ -567,7 +571,7 @@ ADEM_HOT static adem_status step_sleeping(adem_world *w, double dt, adem_error *
   for (a = 0; a < w->n_awake; a++) {                  /* steps 5, 6 */
     long p = (long)w->awake[a];
     size_t events = ev.made + ev.broken + ev.slips;
-    gather_particle(w, dt, p, &ev);
+    gather_particle(w, w->slots, w->csr_start, w->csr_entry, dt, p, &ev);
     if (ev.made + ev.broken + ev.slips != events)
       w->sleep[p].event = 1;
     kick_one(w, 0.5 * dt, (size_t)p);

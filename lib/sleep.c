@@ -121,7 +121,9 @@ adem_status world_sleep_lists(adem_world *w)
 static void sleeper_force(const adem_world *w, size_t p, double F[3], double T[3])
 {
   int c;
-  world_sum_slots(w, p, F, T);
+  for (c = 0; c < 3; c++)
+    F[c] = T[c] = 0;
+  world_sum_slots(w->slots, w->csr_start, w->csr_entry, p, F, T);
   if (w->def.wall && w->wall[p].h.in_contact)
     for (c = 0; c < 3; c++) {
       F[c] += w->wall[p].F_i[c];

@@ -180,22 +180,21 @@ static inline double world_slot_separation(const adem_world *w, world_slot *s,
 }
 
 /*
- * The sum of particle p's pair slots, in slot order (csr_entry): the force
- * F and torque T they exerted on it at their last evaluation.  Shared by
+ * Adds to F and T (zero on entry) the force and torque particle p's pair
+ * slots exerted on it at their last evaluation, in slot order (csr_entry).  Shared by
  * the gather step (integrate.c) and the wake-up of a sleeping particle
- * (sleep.c), so that both add the same numbers in the same order.
+ * (sleep.c), so that both add the same numbers in the same order.  It
+ * takes the world's arrays, not the world, so that a loop over particles
+ * reads the three pointers once.
  */
-static inline void world_sum_slots(const adem_world *w, size_t p, double F[3],
+static inline void world_sum_slots(const world_slot *slots, const size_t *csr_start,
+                                   const size_t *csr_entry, size_t p, double F[3],
                                    double T[3])
 {
-  const world_slot *slots = w->slots;
-  const size_t *csr_entry = w->csr_entry;
   size_t e;
   int c;
-  for (c = 0; c < 3; c++)
-    F[c] = T[c] = 0;
   /* [doc:gather-sum] */
-  for (e = w->csr_start[p]; e < w->csr_start[p + 1]; e++) {
+  for (e = csr_start[p]; e < csr_start[p + 1]; e++) {
     const world_slot *s = &slots[csr_entry[e] >> 1];
     /* role 0: p is i; role 1: p is j, and Newton's third law gives it
        -F_i.  Written without a branch: which role comes next is as good
