@@ -375,6 +375,47 @@ START_TEST(test_rebound_lid)
 }
 END_TEST
 
+/*
+ * A non-adhesive deposition that comes to rest: spheres without adhesion
+ * between them (w = 0: Hertz pairs) onto an adhesive substrate (wall_w =
+ * 30 mJ/m^2), under the default open top.  Spheres that land on the
+ * substrate stick; those that bounce off a sphere either land on the
+ * substrate or leave through the top.  The run ends at rest, every sphere
+ * it holds on the substrate, and released = held + left.
+ */
+START_TEST(test_non_adhesive_reaches_rest)
+{
+  adem_world_def w;
+  adem_deposit_def d;
+  adem_deposit *dep;
+  adem_deposit_progress p;
+  adem_error err;
+  size_t wall[40], k, n;
+  small_case(&w, &d);
+  w.threads = 1;
+  w.model.w = 0;
+  w.wall_w = 0.03;
+  d.N = 40;
+  d.H = 20e-6;
+  d.rest_window = 2e-5;   /* no oscillation period without adhesion */
+  dep = adem_deposit_alloc(&w, &d, &err);
+  ck_assert_msg(dep != NULL, "%s", err.message);
+  run_to_end(dep);
+  p = adem_deposit_get_progress(dep);
+  n = adem_world_get_view(adem_deposit_world_const(dep)).n;
+  ck_assert_msg(adem_deposit_end_is_packing(p.end), "ended: %s",
+                adem_deposit_end_name(p.end));
+  ck_assert_uint_eq(p.released, 40);
+  ck_assert_uint_eq(n + p.left, 40);
+  ck_assert_uint_eq(p.in_flight, 0);
+  ck_assert_uint_gt(n, 20);
+  adem_world_get_coordination(adem_deposit_world_const(dep), NULL, wall);
+  for (k = 0; k < n; k++)
+    ck_assert_msg(wall[k] == 1, "sphere %zu is not on the substrate", k);
+  adem_deposit_free(dep);
+}
+END_TEST
+
 START_TEST(test_rebound_default_and_names)
 {
   adem_world_def w;
@@ -474,6 +515,7 @@ static Suite *deposit_suite(void)
   tcase_add_test(tc, test_rebound_rerelease);
   tcase_add_test(tc, test_rebound_lid);
   tcase_add_test(tc, test_rebound_default_and_names);
+  tcase_add_test(tc, test_non_adhesive_reaches_rest);
   tcase_add_test(runs, test_small_deposition);
   tcase_add_test(runs, test_reproducible_and_thread_independent);
   suite_add_tcase(s, tc);
