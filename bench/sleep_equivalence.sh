@@ -12,17 +12,19 @@
 # $OUT/sleep_equivalence.csv, one row per run.
 #
 #   SEEDS=5 JOBS=2 bench/sleep_equivalence.sh
+#   EXTRA="N=60 H=25e-6" SEEDS=2 OUT=/tmp/se bench/sleep_equivalence.sh  # a smoke test
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 OUT=${OUT:-bench/results/sleep_equivalence}
 SEEDS=${SEEDS:-5}
+EXTRA=${EXTRA:-}   # more key=value for every run (a smaller smoke test)
 mkdir -p "$OUT"
 cases=("w30_U0.5:U0=0.5" "w30_U2:U0=2" "w30_U10:U0=10" "w0.1_U1:U0=1 w=1e-4")
 
 specs=()
 for seed in $(seq 1 "$SEEDS"); do
   for c in "${cases[@]}"; do
-    name=${c%%:*} args=${c#*:}
+    name=${c%%:*} args="${c#*:} $EXTRA"
     specs+=("${name}_exact_s${seed}:${args} seed=${seed} sleep=0")
     specs+=("${name}_sleep_s${seed}:${args} seed=${seed} sleep=1")
   done
@@ -30,7 +32,7 @@ done
 # dt = T/100: the default dt halved
 for seed in $(seq 1 "$SEEDS"); do
   for c in "${cases[@]}"; do
-    name=${c%%:*} args=${c#*:}
+    name=${c%%:*} args="${c#*:} $EXTRA"
     dt=$("$DEPOSIT" $args --print-config | sed -n 's/^dt *= *\([^ ]*\).*/\1/p')
     half=$(awk -v d="$dt" 'BEGIN { printf "%.17g", d / 2 }')
     specs+=("${name}_halfdt_s${seed}:${args} seed=${seed} sleep=0 dt=${half}")
@@ -52,9 +54,51 @@ csv="$OUT/sleep_equivalence.csv"
   done
 } > "$csv"
 
-echo "# sleeping against exact stepping, N = 1000, $SEEDS seeds per case"
-echo "# command: SEEDS=$SEEDS bench/sleep_equivalence.sh   (adem $("$DEPOSIT" -V | awk '{print $3}'), $(date -u +%F))"
-awk -F, 'NR > 1 && $4 == "true" {
+# P(Z) and the profile phi(z) (bins of r_p/2, adem-analyze), per run, as
+# long tables: case,mode,seed,bin,value
+pz=$OUT/sleep_equivalence_PZ.csv prof=$OUT/sleep_equivalence_profile.csv
+echo "case,mode,seed,Z,P" > "$pz"
+echo "case,mode,seed,z_over_r_p,phi" > "$prof"
+for spec in "${specs[@]}"; do
+  name=${spec%%:*}; f="$OUT/$name.json"
+  [ -s "$f" ] && grep -q '"packing": true' "$f" || continue
+  seed=${name##*_s}; base=${name%_s*}; mode=${base##*_}; case=${base%_*}
+  sed -n 's/^ *"P_Z": \[\(.*\)\],*$/\1/p' "$f" | tr ',' '\n' |
+    awk -v c="$case" -v m="$mode" -v s="$seed" '{ printf "%s,%s,%s,%d,%s\n", c, m, s, NR - 1, $1 + 0 }' >> "$pz"
+  # (the slab from the substrate: a thin smoke-test bed has no default slab)
+  [ -s "$OUT/$name.profile.csv" ] ||
+    "$ADEM_BUILD_DIR/tools/adem-analyze" "$OUT/$name.h5" --z-lo-radii 0 \
+      --profile-csv "$OUT/$name.profile.csv" > /dev/null || continue
+  awk -F, -v c="$case" -v m="$mode" -v s="$seed" 'NR > 1 { printf "%s,%s,%s,%s,%s\n", c, m, s, $3, $4 }' \
+    "$OUT/$name.profile.csv" >> "$prof"
+done
+
+# the largest difference of the means over P(Z)'s bins and the profile's
+# bins, against two combined standard errors of that bin
+compare_bins() {
+  awk -F, 'NR > 1 && ($2 == "exact" || $2 == "sleep") {
+      k = $1 SUBSEP $2 SUBSEP $4; n[k]++; s[k] += $5; q[k] += $5 * $5; bins[$1 SUBSEP $4] = 1 }
+    END {
+      for (cb in bins) {
+        split(cb, x, SUBSEP); e = x[1] SUBSEP "exact" SUBSEP x[2]; t = x[1] SUBSEP "sleep" SUBSEP x[2]
+        if (!(e in n) || !(t in n) || n[e] < 2 || n[t] < 2) continue
+        me = s[e] / n[e]; mt = s[t] / n[t]
+        ve = (q[e] - n[e] * me * me) / (n[e] - 1); vt = (q[t] - n[t] * mt * mt) / (n[t] - 1)
+        se = sqrt((ve > 0 ? ve : 0) / n[e] + (vt > 0 ? vt : 0) / n[t])
+        d = mt - me; if (d < 0) d = -d
+        if (d > worst[x[1]]) { worst[x[1]] = d; at[x[1]] = x[2]; lim[x[1]] = 2 * se }
+        if (d > 2 * se) out[x[1]]++
+        nb[x[1]]++
+      }
+      for (c in nb)
+        printf "%-9s largest |difference| %.4f at bin %s (2 s.e. there %.4f); %d of %d bins beyond 2 s.e.\n",
+               c, worst[c], at[c], lim[c], out[c] + 0, nb[c]
+    }' "$1"
+}
+
+echo "# sleeping against exact stepping, N = 1000${EXTRA:+ (but $EXTRA)}, $SEEDS seeds per case"
+echo "# command: ${EXTRA:+EXTRA=\"$EXTRA\" }SEEDS=$SEEDS bench/sleep_equivalence.sh   (adem $("$DEPOSIT" -V | awk '{print $3}'), $(date -u +%F))"
+awk -F, 'NR > 1 && $4 == "true" && $5 != "" {
     k = $1 SUBSEP $2; n[k]++; sp[k] += $5; qp[k] += $5 * $5; sz[k] += $6; qz[k] += $6 * $6
     t[k] += $7; cases[$1] = 1 }
   function mean(s, k) { return s[k] / n[k] }
@@ -78,3 +122,7 @@ awk -F, 'NR > 1 && $4 == "true" {
              dz, cz
     }
   }' "$csv"
+echo "# P(Z), sleep against exact ($pz)"
+compare_bins "$pz"
+echo "# the profile phi(z) in bins of r_p/2 ($prof)"
+compare_bins "$prof"
