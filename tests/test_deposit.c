@@ -509,15 +509,15 @@ static Suite *deposit_suite(void)
   tcase_add_test(tc, test_validation);
   tcase_add_test(tc, test_resolve_and_adhesion_number);
   tcase_add_loop_test(tc, test_checkpoint_bitwise, 0, 2);
-  tcase_add_test(tc, test_sleep_and_wake);
   tcase_add_test(tc, test_checkpoint_refused);
   tcase_add_test(tc, test_rebound_remove);
   tcase_add_test(tc, test_rebound_rerelease);
   tcase_add_test(tc, test_rebound_lid);
   tcase_add_test(tc, test_rebound_default_and_names);
-  tcase_add_test(tc, test_non_adhesive_reaches_rest);
   tcase_add_test(runs, test_small_deposition);
   tcase_add_test(runs, test_reproducible_and_thread_independent);
+  tcase_add_test(runs, test_sleep_and_wake);
+  tcase_add_test(runs, test_non_adhesive_reaches_rest);
   suite_add_tcase(s, tc);
   suite_add_tcase(s, runs);
   return s;
