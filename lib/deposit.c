@@ -60,8 +60,7 @@ struct adem_deposit {
   size_t events_seen;          /* made + broken + slips at the last check */
   double last_release_time;
   double kinetic_threshold;    /* J */
-  size_t *coordination;        /* scratch: contacts per particle */
-  size_t *wall_contact;
+  size_t *parent;              /* scratch: the union-find of bed_and_flight() */
   size_t cap_scratch;
 };
 
@@ -236,8 +235,7 @@ void adem_deposit_free(adem_deposit *dep)
     return;
   adem_world_free(dep->world);
   gsl_rng_free(dep->rng);
-  free(dep->coordination);
-  free(dep->wall_contact);
+  free(dep->parent);
   free(dep);
 }
 
@@ -355,20 +353,66 @@ static adem_status release(adem_deposit *dep, adem_error *err)
 
 static adem_status grow_scratch(adem_deposit *dep, size_t n)
 {
-  size_t *a, *b;
+  size_t *p;
   if (n <= dep->cap_scratch)
     return ADEM_OK;
-  a = realloc(dep->coordination, n * sizeof *a);
-  if (a != NULL)
-    dep->coordination = a;
-  b = realloc(dep->wall_contact, n * sizeof *b);
-  if (b != NULL)
-    dep->wall_contact = b;
-  if (a == NULL || b == NULL)
+  p = realloc(dep->parent, n * sizeof *p);
+  if (p == NULL)
     return ADEM_ENOMEM;
+  dep->parent = p;
   dep->cap_scratch = n;
   return ADEM_OK;
 }
+
+static size_t find_root(size_t *parent, size_t a)
+{
+  while (parent[a] != a) {
+    parent[a] = parent[parent[a]];   /* path halving */
+    a = parent[a];
+  }
+  return a;
+}
+
+static void join(size_t *parent, size_t a, size_t b)
+{
+  a = find_root(parent, a);
+  b = find_root(parent, b);
+  if (a != b)
+    parent[a > b ? a : b] = a > b ? b : a;
+}
+
+/* [doc:bed] */
+/*
+ * The bed is every sphere joined to the substrate through a chain of
+ * contacts; the others are in flight, alone or stuck together (a cluster
+ * an impact knocked loose).  Sets the bed's top (the highest surface
+ * point of a bed sphere, above the substrate) and the number in flight.
+ */
+static void bed_and_flight(adem_deposit *dep)
+{
+  const adem_world *w = dep->world;
+  const size_t n = w->n, substrate = w->n;
+  size_t *parent = dep->parent, i, k, root;
+  double top = 0;
+  for (i = 0; i <= n; i++)
+    parent[i] = i;
+  for (k = 0; k < w->n_slots; k++)
+    if (w->slots[k].h.in_contact)
+      join(parent, w->slots[k].i, w->slots[k].j);
+  for (i = 0; i < n; i++)
+    if (w->wall[i].h.in_contact)
+      join(parent, i, substrate);
+  root = find_root(parent, substrate);
+  dep->progress.in_flight = 0;
+  for (i = 0; i < n; i++) {
+    if (find_root(parent, i) == root)
+      top = fmax(top, w->x[2][i] + w->r[i] - w->def.z_wall);
+    else
+      dep->progress.in_flight++;
+  }
+  dep->progress.bed_top = top;
+}
+/* [/doc:bed] */
 
 static adem_status guard(const adem_deposit *dep, adem_error *err)
 {
@@ -454,12 +498,11 @@ static adem_status apply_rebound_rule(adem_deposit *dep, adem_error *err)
 static adem_status check(adem_deposit *dep, adem_error *err)
 {
   adem_world *w = dep->world;
-  const adem_world_def *wd = adem_world_get_def(w);
   adem_world_view view = adem_world_get_view(w);
   adem_world_stats stats = adem_world_get_stats(w);
   adem_deposit_progress *p = &dep->progress;
-  double now = adem_world_time(w), top = 0;
-  size_t events = stats.made + stats.broken + stats.slips, i;
+  double now = adem_world_time(w);
+  size_t events = stats.made + stats.broken + stats.slips;
   adem_status status;
 
   if ((status = guard(dep, err)))
@@ -474,19 +517,12 @@ static adem_status check(adem_deposit *dep, adem_error *err)
     return status;
   view = adem_world_get_view(w);
 
-  /* The bed's top: the highest surface point of a sphere touching anything. */
-  if (grow_scratch(dep, view.n))
+  /* The bed, its top, and z_in kept top_gap above it. */
+  if (grow_scratch(dep, view.n + 1))
     return adem_error_set(err, ADEM_ENOMEM, "out of memory in the deposition check");
-  adem_world_get_coordination(w, dep->coordination, dep->wall_contact);
-  p->in_flight = 0;
-  for (i = 0; i < view.n; i++)
-    if (dep->coordination[i] > 0 || dep->wall_contact[i] > 0)
-      top = fmax(top, view.x[2][i] + view.r[i] - wd->z_wall);
-    else
-      p->in_flight++;
-  p->bed_top = top;
-  if (top + dep->def.top_gap > p->z_in) {
-    p->z_in = top + dep->def.top_gap;
+  bed_and_flight(dep);
+  if (p->bed_top + dep->def.top_gap > p->z_in) {
+    p->z_in = p->bed_top + dep->def.top_gap;
     p->z_in_moves++;
   }
 

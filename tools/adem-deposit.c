@@ -569,7 +569,7 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
                "%lu held (rebound = %s)\n", (unsigned long)p.released,
           (unsigned long)p.left, (unsigned long)adem_world_get_view(w).n,
           adem_rebound_name(cfg->deposit.rebound));
-  fprintf(out, "  in flight at the end        %lu (touching nothing)\n",
+  fprintf(out, "  in flight at the end        %lu (not joined to the substrate)\n",
           (unsigned long)p.in_flight);
   if (a->slab_ok) {
     fprintf(out, "  bulk slab                   %.4g m <= z <= %.4g m (%lu particles)\n",

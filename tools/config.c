@@ -69,7 +69,7 @@ static const key_def keys[] = {
   { "rest_window", T_DOUBLE, F(deposit.rest_window), "s", "quiet time that means at rest; 0: 100 oscillation periods", NULL },
   { "rest_energy_fraction", T_DOUBLE, F(deposit.rest_energy_fraction), "", "at rest when kinetic energy < this * N m U0^2 / 2 (1e-6)", NULL },
   { "rebound", T_CHOICE, F(deposit.rebound), "", "a sphere that rises above the release height: remove (it leaves: an open top, default), rerelease (put back at once at the release height, moving down at U0) or lid (reflected, speed kept)", rebound_rules },
-  { "rest_in_flight", T_DOUBLE, F(deposit.rest_in_flight), "", "at rest only while at most this fraction of the spheres touch nothing (in flight); 0: all must have landed (0.01)", NULL },
+  { "rest_in_flight", T_DOUBLE, F(deposit.rest_in_flight), "", "at rest only while at most this fraction of the spheres are in flight (not joined to the substrate through contacts); 0: all must have landed (0.01)", NULL },
   { "time_limit", T_DOUBLE, F(deposit.time_limit), "s", "simulated time at which the run stops anyway; 0: 2 (N interval + H/U0) + 10 windows + 4 (2 H/g)^(1/2)", NULL },
   { "sleep", T_INT, F(world.sleep), "", "1: settled spheres sleep (not moved; pairs of two sleepers not evaluated; one thread); 0: every sphere stepped (0)", NULL },
   { "sleep_speed", T_DOUBLE, F(world.sleep_speed), "", "a sphere may sleep below this speed (and spin times radius), as a fraction of U0 (0.05)", NULL },

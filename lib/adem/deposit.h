@@ -7,8 +7,8 @@
  *     box, at height z_in = H above the substrate, with velocity (0, 0, -U0)
  *     and no spin, one every release_interval seconds.  A spot that would
  *     overlap a sphere already there is redrawn.
- *   - If the bed's top (the highest surface point of a sphere that touches
- *     something) comes within top_gap of z_in, z_in moves up to keep that
+ *   - If the bed's top (the highest surface point of a sphere joined to the
+ *     substrate through a chain of contacts) comes within top_gap of z_in, z_in moves up to keep that
  *     gap; the number of such moves is reported.
  *   - A sphere that rises above z_in (moving up: it rebounded, or an
  *     impact ejected it) is handled by the rebound rule (adem_rebound):
@@ -18,7 +18,8 @@
  *     spheres that left, were re-released and were reflected are reported.
  *   - The run ends when all N are released and the bed is at rest, or at
  *     the time limit.  At rest (physics.md 8): at most rest_in_flight of
- *     the spheres are in flight (touch nothing), and since the last
+ *     the spheres are in flight (not joined to the substrate through a
+ *     chain of contacts: alone, or a cluster knocked loose), and since the last
  *     release, for rest_window seconds no contact has been made or broken
  *     and none has reached a sliding, rolling or twisting limit -- or,
  *     whichever comes first, the total kinetic energy is below
@@ -82,8 +83,8 @@ typedef struct adem_deposit_def {
   double rest_energy_fraction; /* kinetic-energy rest threshold, as a fraction of
                                   N m U0^2 / 2, >= 0. Default 1e-6 (physics.md 8) */
   double rest_in_flight;       /* the bed is at rest only while at most this
-                                  fraction of the spheres it holds touch
-                                  nothing (are in flight), in [0, 1]; 0: every
+                                  fraction of the spheres are in flight (not
+                                  joined to the substrate), in [0, 1]; 0: every
                                   sphere must have landed. Default 0.01
                                   [decided here: doc chapter 8] */
   double time_limit;           /* simulated time at which the run stops anyway, s;
@@ -149,9 +150,11 @@ typedef struct adem_deposit_progress {
   size_t reflected;            /* reflections of spheres at z_in (lid) */
   size_t z_in_moves;           /* times z_in moved up to keep top_gap */
   size_t redraws;              /* release spots redrawn because of an overlap */
-  size_t in_flight;            /* spheres touching nothing at the last check */
+  size_t in_flight;            /* spheres not joined to the substrate through a
+                                  chain of contacts, at the last check */
   double z_in;                 /* current release height above the substrate, m */
-  double bed_top;              /* highest surface point of a touching sphere, m */
+  double bed_top;              /* highest surface point of a sphere joined to the
+                                  substrate, m */
   double time;                 /* simulated time, s */
   double last_event_time;      /* last contact made, broken or at a limit, s */
   adem_deposit_end end;        /* ADEM_DEPOSIT_RUNNING until done */
