@@ -12,6 +12,7 @@
 #
 #   SEEDS=2 JOBS=2 bench/rebound_rules.sh
 #   RULES="remove lid" bench/rebound_rules.sh    # some rules only
+#   CASES="w0.1_r1_U10 w30_r50_U10" bench/rebound_rules.sh   # some cases only
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 OUT=${OUT:-bench/results/rebound_rules}
@@ -22,6 +23,13 @@ mkdir -p "$OUT"
 cases=()
 for U in 0.5 1 2 4 6 10; do cases+=("w0.1_r1_U${U}:U0=${U} w=1e-4"); done
 for U in 4 6 10; do cases+=("w30_r50_U${U}:U0=${U} r_p=50e-6"); done
+if [ -n "${CASES:-}" ]; then
+  picked=()
+  for name in $CASES; do
+    for c in "${cases[@]}"; do [ "${c%%:*}" = "$name" ] && picked+=("$c"); done
+  done
+  cases=("${picked[@]}")
+fi
 
 # seed by seed, so that a partial run has every case and rule once first
 specs=()
@@ -38,25 +46,31 @@ for seed in $(seq 1 "$SEEDS"); do
 done
 echo "running ${#specs[@]} depositions, $JOBS at a time, into $OUT" >&2
 run_all "${specs[@]}"
+# which build made each run (the JSON carries only the version number)
+commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+for spec in "${specs[@]}"; do
+  name=${spec%%:*}
+  [ -s "$OUT/$name.json" ] && [ ! -s "$OUT/$name.commit" ] && echo "$commit" > "$OUT/$name.commit"
+done
 
 text_value() {
   sed -n "s/^ *\"$2\": *\"\([^\"]*\)\",*$/\1/p" "$1" | head -n 1
 }
 csv="$OUT/rebound_rules.csv"
 {
-  echo "case,rule,seed,U0,Ad,end,packing,time_s,released,left,held,reflected,rereleased,phi,Z,wall_s"
-  for spec in "${specs[@]}"; do
-    name=${spec%%:*}
-    f="$OUT/$name.json"
+  echo "case,rule,seed,U0,Ad,end,packing,time_s,released,left,held,in_flight,reflected,rereleased,phi,Z,wall_s,adem_commit"
+  for f in "$OUT"/*_s*.json; do   # every run there, also of other calls
     [ -s "$f" ] || continue
+    name=$(basename "$f" .json)
     base=${name%_*}; seed=${name##*_s}; rule=${base##*_}; case=${base%_*}
     U=${case##*_U}
     packing=$(sed -n 's/^ *"packing": *\([a-z]*\),*$/\1/p' "$f")
-    printf '%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n' "$case" "$rule" "$seed" "$U" \
+    commit=$(cat "$OUT/$name.commit" 2>/dev/null || echo unknown)
+    printf '%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n' "$case" "$rule" "$seed" "$U" \
       "$(json_value "$f" Ad)" "$(text_value "$f" end)" "$packing" "$(json_value "$f" time)" \
       "$(json_value "$f" released)" "$(json_value "$f" left)" "$(json_value "$f" held)" \
-      "$(json_value "$f" reflected)" "$(json_value "$f" rereleased)" \
-      "$(json_value "$f" phi)" "$(json_value "$f" Z)" "$(json_value "$f" wall_time)"
+      "$(json_value "$f" in_flight)" "$(json_value "$f" reflected)" "$(json_value "$f" rereleased)" \
+      "$(json_value "$f" phi)" "$(json_value "$f" Z)" "$(json_value "$f" wall_time)" "$commit"
   done
 } > "$csv"
 echo "# the rebound rules on the weakly adhesive cases of Fig. S4 (N = 1000)"

@@ -400,3 +400,38 @@ int cli_run_program(const char *path, char *const argv[])
       return -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
+
+int cli_read_file(const char *what, const char *kind, const char *path,
+                  size_t max, char **data, size_t *size)
+{
+  FILE *fp = fopen(path, "r");
+  int status = 0;
+  *data = NULL;
+  *size = 0;
+  if (fp == NULL) {
+    cli_error("cannot read %s '%s': %s", what, path, strerror(errno));
+    return CLI_EXIT_FAILURE;
+  }
+  if ((*data = malloc(max + 1)) == NULL) {
+    fclose(fp);
+    cli_error("cannot read %s '%s': out of memory", what, path);
+    return CLI_EXIT_FAILURE;
+  }
+  *size = fread(*data, 1, max + 1, fp);
+  if (ferror(fp)) {
+    cli_error("cannot read %s '%s': %s", what, path, strerror(errno));
+    status = CLI_EXIT_FAILURE;
+  } else if (*size > max) {
+    cli_error("cannot read %s '%s': it is larger than %lu bytes, so not a %s",
+              what, path, (unsigned long)max, kind);
+    status = CLI_EXIT_USAGE;
+  }
+  fclose(fp);
+  if (status != 0) {
+    free(*data);
+    *data = NULL;
+    return status;
+  }
+  (*data)[*size] = '\0';
+  return 0;
+}

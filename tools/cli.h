@@ -189,4 +189,15 @@ int cli_find_program(const char *name, char *path, size_t size);
  */
 int cli_run_program(const char *path, char *const argv[]);
 
+/*
+ * Reads the whole file at path, at most max bytes, into a new buffer
+ * (*data, *size bytes, NUL-terminated; free() it).  `what` names the file
+ * in messages ("configuration", "the sweep file"), `kind` what a larger
+ * file cannot be ("configuration file").  Returns 0, CLI_EXIT_FAILURE
+ * (cannot be read, out of memory) or CLI_EXIT_USAGE (larger than max),
+ * with a message.
+ */
+int cli_read_file(const char *what, const char *kind, const char *path,
+                  size_t max, char **data, size_t *size);
+
 #endif /* ADEM_TOOLS_CLI_H */

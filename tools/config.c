@@ -288,33 +288,14 @@ int config_read_buffer(run_config *cfg, const char *name, const char *data,
 
 int config_read_file(run_config *cfg, const char *path)
 {
-  FILE *fp = fopen(path, "r");
-  char *data = NULL;
-  size_t size = 0;
-  int status;
-  if (fp == NULL) {
-    cli_error("cannot read configuration '%s': %s", path, strerror(errno));
-    return CLI_EXIT_FAILURE;
-  }
-  data = malloc(CONFIG_FILE_MAX + 1);
-  if (data == NULL) {
-    fclose(fp);
-    cli_error("cannot read configuration '%s': out of memory", path);
-    return CLI_EXIT_FAILURE;
-  }
-  size = fread(data, 1, CONFIG_FILE_MAX + 1, fp);
-  if (ferror(fp)) {
-    cli_error("cannot read configuration '%s': %s", path, strerror(errno));
-    status = CLI_EXIT_FAILURE;
-  } else if (size > CONFIG_FILE_MAX) {
-    cli_error("cannot read configuration '%s': it is larger than %d bytes, "
-              "so not a configuration file", path, CONFIG_FILE_MAX);
-    status = CLI_EXIT_USAGE;
-  } else {
-    status = config_read_buffer(cfg, path, data, size);
-  }
+  char *data;
+  size_t size;
+  int status = cli_read_file("configuration", "configuration file", path,
+                             CONFIG_FILE_MAX, &data, &size);
+  if (status != 0)
+    return status;
+  status = config_read_buffer(cfg, path, data, size);
   free(data);
-  fclose(fp);
   return status;
 }
 

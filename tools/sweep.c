@@ -611,33 +611,16 @@ int sweep_read_buffer(sweep *s, const char *name, const char *data, size_t size)
 
 int sweep_read_file(sweep *s, const char *path)
 {
-  FILE *fp = fopen(path, "r");
   char *data;
   size_t size;
   int status;
   memset(s, 0, sizeof *s);
-  if (fp == NULL) {
-    cli_error("cannot read the sweep file '%s': %s", path, strerror(errno));
-    return CLI_EXIT_FAILURE;
-  }
-  if ((data = malloc(SWEEP_FILE_MAX + 1)) == NULL) {
-    fclose(fp);
-    cli_error("cannot read the sweep file '%s': out of memory", path);
-    return CLI_EXIT_FAILURE;
-  }
-  size = fread(data, 1, SWEEP_FILE_MAX + 1, fp);
-  if (ferror(fp)) {
-    cli_error("cannot read the sweep file '%s': %s", path, strerror(errno));
-    status = CLI_EXIT_FAILURE;
-  } else if (size > SWEEP_FILE_MAX) {
-    cli_error("cannot read the sweep file '%s': it is larger than %d bytes, so "
-              "not a sweep file", path, SWEEP_FILE_MAX);
-    status = CLI_EXIT_USAGE;
-  } else {
-    status = sweep_read_buffer(s, path, data, size);
-  }
+  status = cli_read_file("the sweep file", "sweep file", path, SWEEP_FILE_MAX,
+                         &data, &size);
+  if (status != 0)
+    return status;
+  status = sweep_read_buffer(s, path, data, size);
   free(data);
-  fclose(fp);
   return status;
 }
 
