@@ -83,11 +83,11 @@ awk '
       if (phi[k[1], k[2], hi] > phi[k[1], k[2], lo]) up++; else down++
     }
     printf "1. phi rises with U0: %d of %d rows (r_p, w) rise from the slowest to the fastest speed: %s\n",
-           up, up + down, up > 0 && down == 0 ? "agrees" : "disagrees"
+           up, up + down, (up > 0 && down == 0) ? "agrees" : "disagrees"
     # 2. r_p = 1 um, w = 30 mJ/m^2, U0 = 10 m/s: phi = 0.575
     if (("1", "30", "10") in phi)
       printf "2. r_p = 1 um, w = 30 mJ/m^2, U0 = 10 m/s: phi = %.3f against the SI 0.575 (+-0.02): %s\n",
-             phi["1", "30", "10"], (phi["1", "30", "10"] - 0.575)^2 <= 0.02^2 ? "agrees" : "disagrees"
+             phi["1", "30", "10"], ((phi["1", "30", "10"] - 0.575)^2 <= 0.02^2) ? "agrees" : "disagrees"
     # 3. w = 0.1 mJ/m^2: phi hardly changes with U0 (range within 0.03)
     for (r in rp) {
       min = 9; max = -9; n = 0
@@ -95,7 +95,7 @@ awk '
         v = phi[r, "0.1", u]; n++; if (v < min) min = v; if (v > max) max = v }
       if (n > 1)
         printf "3. w = 0.1 mJ/m^2, r_p = %s um: phi from %.3f to %.3f over %d speeds (hardly changes: range <= 0.03): %s\n",
-               r, min, max, n, max - min <= 0.03 ? "agrees" : "disagrees"
+               r, min, max, n, (max - min <= 0.03) ? "agrees" : "disagrees"
     }
     # 4. r_p = 50 um: phi nearly flat in U0 and w (range within 0.05)
     min = 9; max = -9; n = 0
@@ -103,7 +103,7 @@ awk '
       v = phi[key]; n++; if (v < min) min = v; if (v > max) max = v }
     if (n > 1)
       printf "4. r_p = 50 um: phi from %.3f to %.3f over %d conditions (nearly flat: range <= 0.05): %s\n",
-             min, max, n, max - min <= 0.05 ? "agrees" : "disagrees"
+             min, max, n, (max - min <= 0.05) ? "agrees" : "disagrees"
   }' "$table"
 
 echo "# collapse onto Ad: conditions of different (r_p, w) with Ad within a factor 10^(1/4)"
