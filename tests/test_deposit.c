@@ -130,8 +130,9 @@ START_TEST(test_checkpoint_bitwise)
 {
   /* Stop at an odd step (mid release interval, mid check period), save,
      throw the run away, load, finish: the same final state, bit for bit,
-     as the run never interrupted.  Without sleeping (_i = 0) and with it
-     (_i = 1: the sleep state is part of the checkpoint). */
+     as the run never interrupted.  Without sleeping (_i = 0), with it
+     (_i = 1: the sleep state is part of the checkpoint), and a weakly
+     adhesive bed that loses spheres through the open top (_i = 2). */
   adem_world_def w;
   adem_deposit_def d;
   adem_deposit *a, *b, *c;
@@ -142,14 +143,22 @@ START_TEST(test_checkpoint_bitwise)
   int k;
   small_case(&w, &d);
   w.threads = 1;
-  w.sleep = _i;
+  w.sleep = _i == 1;
   d.N = 80;
   d.H = 25e-6;
   d.seed = 2385;
+  if (_i == 2) {
+    w.model.w = 1e-4;
+    d.U0 = w.U0 = 2;
+    d.time_limit = 1e-4;
+  }
   a = adem_deposit_alloc(&w, &d, &err);
+  ck_assert_msg(a != NULL, "%s", err.message);
   run_to_end(a);
-  if (_i)
+  if (_i == 1)
     ck_assert_uint_gt(adem_world_asleep(adem_deposit_world_const(a)), 0);
+  if (_i == 2)
+    ck_assert_uint_gt(adem_deposit_get_progress(a).left, 0);
 
   b = adem_deposit_alloc(&w, &d, &err);
   ck_assert_int_eq(adem_deposit_advance(b, 23457, &err), ADEM_OK);
@@ -508,7 +517,7 @@ static Suite *deposit_suite(void)
   tcase_set_timeout(runs, 240);
   tcase_add_test(tc, test_validation);
   tcase_add_test(tc, test_resolve_and_adhesion_number);
-  tcase_add_loop_test(tc, test_checkpoint_bitwise, 0, 2);
+  tcase_add_loop_test(tc, test_checkpoint_bitwise, 0, 3);
   tcase_add_test(tc, test_checkpoint_refused);
   tcase_add_test(tc, test_rebound_remove);
   tcase_add_test(tc, test_rebound_rerelease);
