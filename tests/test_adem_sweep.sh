@@ -594,7 +594,13 @@ else
   run -j 1 -q serial.cfg
   expect "-j 1 sweep (for MPI)" 0
   set +e
-  mpirun -n 2 --oversubscribe "$tool" -q mpi.cfg >mpi.out 2>&1
+  # Open MPI's own allocations (libmpi, libopen-pal and the components it
+  # loads) outlive MPI_Finalize: under AddressSanitizer the leak check
+  # would fail every rank at exit, so it is off for this run alone (the
+  # address checks stay on; adem-sweep's own leaks are checked by the -j
+  # runs above).
+  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+    mpirun -n 2 --oversubscribe "$tool" -q mpi.cfg >mpi.out 2>&1
   rc=$?
   set -e
   expect "mpirun -n 2 adem-sweep" 0
