@@ -95,10 +95,11 @@ blocked_state_ref_exe = executable('blocked_state_ref', 'blocked_state.c',
   link_with : libadem_ref,
   link_args : adem_c_args,
   dependencies : [gsl_dep, m_dep, omp_dep])
-# (One of its cases runs two threads: PASSIVE, as for the threaded suites.)
+# (One of its cases runs two threads: PASSIVE, as for the threaded suites.
+# Under the sanitizers, with the machine's cores shared, it took over 300 s.)
 test('blocked', bash,
   args : [files('test_blocked.sh'), blocked_state_exe, blocked_state_ref_exe],
-  suite : 'unit', timeout : 300, is_parallel : false,
+  suite : 'unit', timeout : 900, is_parallel : false,
   env : ['OMP_WAIT_POLICY=PASSIVE'])
 
 # When things go wrong (tests/test_failures.sh): hostile checkpoints for
