@@ -11,23 +11,36 @@ DEPOSIT="$ADEM_BUILD_DIR/tools/adem-deposit"
 JOBS=${JOBS:-$(nproc)}
 
 # run_all NAME "key=value ..." ... : one deposition per argument, JOBS at a
-# time; NAME.json/.h5/.log land in $OUT.  Already finished runs are kept.
+# time; NAME.json/.h5/.log land in $OUT, and NAME.commit names the commit of
+# the checkout that ran it.  Already finished runs are kept; a run that was
+# stopped (killed, or the machine went down) continues from its last
+# checkpoint, NAME.ckpt.h5, written every ADEM_CHECKPOINT_SECONDS (300) of
+# wall time.
 run_all() {
-  local spec name
+  local spec name commit
+  commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
   for spec in "$@"; do
     name=${spec%%:*}
     if [ -s "$OUT/$name.json" ]; then continue; fi
     printf '%s\0' "$spec"
-  done | xargs -0 -r -P "$JOBS" -I{} bash -c '
+  done | COMMIT="$commit" CKPT_S="${ADEM_CHECKPOINT_SECONDS:-300}" \
+         xargs -0 -r -P "$JOBS" -I{} bash -c '
     spec="{}"; name=${spec%%:*}; args=${spec#*:}
+    out="'"$OUT"'/$name"
     start=$(date +%s)
-    if /usr/bin/env time -f "%M" -o "'"$OUT"'/$name.rss" \
-         "'"$DEPOSIT"'" $args threads=1 -q --json -o "'"$OUT"'/$name.h5" \
-         > "'"$OUT"'/$name.json.part" 2> "'"$OUT"'/$name.log"; then
-      mv "'"$OUT"'/$name.json.part" "'"$OUT"'/$name.json"
-      echo "  done $name ($(( $(date +%s) - start )) s): $args" >&2
+    if [ -s "$out.ckpt.h5" ]; then
+      run=(--resume "$out.ckpt.h5" threads=1 checkpoint_seconds=$CKPT_S)
     else
-      echo "  FAILED $name: $args (see $name.log)" >&2
+      run=($args threads=1 checkpoint_seconds=$CKPT_S)
+    fi
+    echo "$COMMIT" > "$out.commit"
+    if /usr/bin/env time -f "%M" -o "$out.rss" \
+         "'"$DEPOSIT"'" "${run[@]}" -q --json -o "$out.h5" \
+         > "$out.json.part" 2>> "$out.log"; then
+      mv "$out.json.part" "$out.json"
+      echo "  done $name ($(( $(date +%s) - start )) s): ${run[*]}" >&2
+    else
+      echo "  FAILED $name: ${run[*]} (see $name.log)" >&2
     fi'
 }
 

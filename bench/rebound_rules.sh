@@ -46,13 +46,6 @@ for seed in $(seq 1 "$SEEDS"); do
 done
 echo "running ${#specs[@]} depositions, $JOBS at a time, into $OUT" >&2
 run_all "${specs[@]}"
-# which build made each run (the JSON carries only the version number)
-commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
-for spec in "${specs[@]}"; do
-  name=${spec%%:*}
-  [ -s "$OUT/$name.json" ] && [ ! -s "$OUT/$name.commit" ] && echo "$commit" > "$OUT/$name.commit"
-done
-
 text_value() {
   sed -n "s/^ *\"$2\": *\"\([^\"]*\)\",*$/\1/p" "$1" | head -n 1
 }
