@@ -1,6 +1,7 @@
 /*
  * adem-deposit -- build an adhesive packing by deposition (doc/model.md §8),
- * measure it (doc/model.md §9), and write it to HDF5 with an XDMF sidecar.
+ * measure it (doc/model.md §9), and write it to HDF5 with an XDMF sidecar
+ * (the result file, tools/result.h).
  *
  * With no arguments it runs the Table S2 case: N = 1000 spheres of
  * r_p = 1 um, U0 = 0.5 m/s, w = 30 mJ/m^2, L = 20 r_p, H = 4 L.  Every
@@ -31,14 +32,8 @@
 #include "cli.h"
 #include "config.h"
 #include "deposit_setup.h"
-#include "h5in.h"
-#include "h5out.h"
 #include "json.h"
 #include "result.h"
-
-/* P(Z) is reported for Z = 0 ... Z_BINS - 2, and Z >= Z_BINS - 1 together. */
-#define Z_BINS 13
-
 
 static volatile sig_atomic_t interrupted = 0;
 
@@ -82,7 +77,8 @@ typedef struct {
   size_t *ci, *cj;
   double *F_n, *delta;
   size_t *Z_each;                /* per particle */
-  size_t Z_hist[Z_BINS];
+  size_t Z_hist[RESULT_Z_BINS];  /* P(Z) as counts: Z = 0 ... RESULT_Z_BINS - 2,
+                                    and Z >= RESULT_Z_BINS - 1 together */
   adem_packing_slab slab;
   double phi;
   adem_packing_coordination_stats zstats;
@@ -179,7 +175,7 @@ static int analyse(const adem_world *w, const run_config *cfg, analysis *a)
                                                &a->slab, &a->phi, &err);
   if (status == ADEM_OK)
     status = adem_packing_coordination(view.n, view.x[2], &a->slab, &contacts,
-                                       NULL, a->Z_hist, Z_BINS, &a->zstats, &err);
+                                       NULL, a->Z_hist, RESULT_Z_BINS, &a->zstats, &err);
   a->slab_ok = status == ADEM_OK;
   if (!a->slab_ok)
     snprintf(a->slab_note, sizeof a->slab_note, "%s", err.message);
@@ -188,10 +184,11 @@ static int analyse(const adem_world *w, const run_config *cfg, analysis *a)
 }
 
 /* ---------------------------------------------------------------- */
-/* Output                                                           */
+/* Snapshots                                                        */
 /* ---------------------------------------------------------------- */
 
-
+/* Keeps the positions at this step, for /snapshots of the result; -1 if
+   out of memory. */
 static int take_snapshot(snapshots *s, const adem_world *w)
 {
   adem_world_view view = adem_world_get_view(w);
@@ -219,193 +216,6 @@ static int take_snapshot(snapshots *s, const adem_world *w)
   sn->time = adem_world_time(w);
   s->count++;
   return 0;
-}
-
-/* Interleaves three SoA arrays into n x 3 rows. */
-static double *rows3(const double *const a[3], size_t n)
-{
-  double *out = malloc((3 * n + 1) * sizeof *out);
-  size_t i;
-  if (out == NULL)
-    return NULL;
-  for (i = 0; i < n; i++) {
-    out[3 * i] = a[0][i];
-    out[3 * i + 1] = a[1][i];
-    out[3 * i + 2] = a[2][i];
-  }
-  return out;
-}
-
-static unsigned long long *to_u64(const size_t *a, size_t n)
-{
-  unsigned long long *out = malloc((n + 1) * sizeof *out);
-  size_t i;
-  if (out == NULL)
-    return NULL;
-  for (i = 0; i < n; i++)
-    out[i] = (unsigned long long)a[i];
-  return out;
-}
-
-static int write_result(const char *path, const run_config *cfg,
-                        const adem_deposit *dep, const analysis *a,
-                        const snapshots *snaps, double wall_time)
-{
-  const adem_world *w = adem_deposit_world_const(dep);
-  adem_world_view view = adem_world_get_view(w);
-  adem_deposit_progress p = adem_deposit_get_progress(dep);
-  hid_t file = h5out_create(), g;
-  double *x = rows3(view.x, view.n), *v = rows3(view.v, view.n),
-         *om = rows3(view.omega, view.n);
-  unsigned long long *Z = to_u64(a->Z_each, view.n), *ci = to_u64(a->ci, a->n_contacts),
-                     *cj = to_u64(a->cj, a->n_contacts);
-  char *text = config_text(cfg);
-  int failed = file < 0 || !x || !v || !om || !Z || !ci || !cj || !text;
-  size_t k;
-
-  if (!failed) {
-    failed = h5out_attr_text(file, RESULT_ATTR_CREATOR, RESULT_CREATOR) ||
-             h5out_attr_text(file, RESULT_ATTR_VERSION, adem_version()) ||
-             h5out_attr_text(file, RESULT_ATTR_CONFIGURATION, text) ||
-             h5out_attr_text(file, "end", adem_deposit_end_name(p.end)) ||
-             h5out_attr_u64(file, "packing", (unsigned long long)
-                            adem_deposit_end_is_packing(p.end)) ||
-             h5out_attr_text(file, "rebound", adem_rebound_name(cfg->deposit.rebound)) ||
-             h5out_attr_text(file, "restructure",
-                             adem_restructure_name(cfg->deposit.restructure)) ||
-             h5out_attr_double(file, "phi_bed", a->phi_bed) ||
-             h5out_attr_double(file, "Z_bed", a->Z_bed) ||
-             h5out_attr_u64(file, "released", p.released) ||
-             h5out_attr_u64(file, "left", p.left) ||
-             h5out_attr_u64(file, "reflected", p.reflected) ||
-             h5out_attr_u64(file, "held", view.n) ||
-             h5out_attr_u64(file, "in_flight", p.in_flight) ||
-             h5out_attr_double(file, "time", p.time) ||
-             h5out_attr_u64(file, "steps", adem_world_steps(w)) ||
-             h5out_attr_double(file, "dt", adem_world_dt(w)) ||
-             h5out_attr_u64(file, "seed", cfg->deposit.seed) ||
-             h5out_attr_u64(file, "threads", (unsigned long long)adem_world_get_threads(w)) ||
-             h5out_attr_u64(file, "rereleased", p.rereleased) ||
-             h5out_attr_double(file, "wall_time", wall_time) ||
-             h5out_attr_double(file, "Ad", adem_deposit_adhesion_number(&cfg->world,
-                                                                         &cfg->deposit));
-  }
-  if (!failed && (g = h5out_group(file, RESULT_PARTICLES)) >= 0) {
-    failed = h5out_doubles(g, RESULT_POSITION, x, view.n, 3, "m", "centres; x, y "
-                           "wrapped into [0, L)") ||
-             h5out_doubles(g, RESULT_VELOCITY, v, view.n, 3, "m/s", NULL) ||
-             h5out_doubles(g, RESULT_ANGULAR_VELOCITY, om, view.n, 3, "rad/s", NULL) ||
-             h5out_doubles(g, RESULT_RADIUS, view.r, view.n, 1, "m", NULL) ||
-             h5out_u64s(g, RESULT_COORDINATION, Z, view.n, 1, "particle-particle "
-                        "contacts in contact (tensile necks included)");
-    H5Gclose(g);
-  } else {
-    failed = 1;
-  }
-  if (!failed && (g = h5out_group(file, RESULT_CONTACTS)) >= 0) {
-    double *in_contact = malloc((a->n_contacts + 1) * sizeof *in_contact);
-    for (k = 0; in_contact && k < a->n_contacts; k++)
-      in_contact[k] = 1;
-    failed = !in_contact ||
-             h5out_u64s(g, RESULT_CONTACT_I, ci, a->n_contacts, 1, "first particle") ||
-             h5out_u64s(g, RESULT_CONTACT_J, cj, a->n_contacts, 1, "second particle; "
-                        "18446744073709551615 (2^64 - 1) for the substrate wall") ||
-             h5out_doubles(g, RESULT_OVERLAP, a->delta, a->n_contacts, 1, "m",
-                           "delta = r_i + r_j - distance (< 0: a neck in tension)") ||
-             h5out_doubles(g, RESULT_NORMAL_FORCE, a->F_n, a->n_contacts, 1, "N",
-                           "> 0 repulsive, elastic + damping") ||
-             h5out_doubles(g, RESULT_IN_CONTACT, in_contact, a->n_contacts, 1, NULL,
-                           "1: the model holds the pair in contact (the list "
-                           "holds only such pairs)");
-    free(in_contact);
-    H5Gclose(g);
-  } else {
-    failed = 1;
-  }
-  if (!failed && (g = h5out_group(file, RESULT_ANALYSIS)) >= 0) {
-    unsigned long long hist[Z_BINS];
-    for (k = 0; k < Z_BINS; k++)
-      hist[k] = a->Z_hist[k];
-    failed = h5out_attr_double(g, RESULT_ATTR_SLAB_Z_LO, a->slab.z_lo) ||
-             h5out_attr_double(g, RESULT_ATTR_SLAB_Z_HI, a->slab.z_hi) ||
-             h5out_attr_double(g, RESULT_ATTR_PHI, a->slab_ok ? a->phi : NAN) ||
-             h5out_attr_double(g, RESULT_ATTR_Z, a->slab_ok ? a->zstats.Z : NAN) ||
-             h5out_u64s(g, RESULT_P_Z_COUNTS, hist, Z_BINS, 1, "particles in the slab "
-                        "with Z = 0, 1, ...; the last entry counts Z >= 12");
-    H5Gclose(g);
-  } else {
-    failed = 1;
-  }
-  for (k = 0; !failed && k < snaps->count; k++) {
-    char name[64];
-    if (k == 0 && (g = h5out_group(file, RESULT_SNAPSHOTS)) >= 0)
-      H5Gclose(g);
-    snprintf(name, sizeof name, RESULT_SNAPSHOTS "/%06lu", (unsigned long)k);
-    failed = (g = h5out_group(file, name)) < 0;
-    if (!failed) {
-      failed = h5out_attr_u64(g, "step", snaps->items[k].steps) ||
-               h5out_attr_double(g, "time", snaps->items[k].time) ||
-               h5out_doubles(g, RESULT_POSITION, snaps->items[k].x, snaps->items[k].n,
-                             3, "m", NULL);
-      H5Gclose(g);
-    }
-  }
-  free(x);
-  free(v);
-  free(om);
-  free(Z);
-  free(ci);
-  free(cj);
-  free(text);
-  return h5out_commit(file, failed, "output", path);
-}
-
-/* "dir/name.h5" -> "dir/name.xdmf"; and the HDF5 file's base name. */
-static void sidecar_path(const char *h5, char *xdmf, size_t size)
-{
-  const char *dot = strrchr(h5, '.'), *slash = strrchr(h5, '/');
-  size_t stem = (dot && (!slash || dot > slash)) ? (size_t)(dot - h5) : strlen(h5);
-  snprintf(xdmf, size, "%.*s.xdmf", (int)stem, h5);
-}
-
-static int write_xdmf(const char *h5, size_t n)
-{
-  char path[CONFIG_PATH_MAX + 8];
-  const char *slash = strrchr(h5, '/'), *base = slash ? slash + 1 : h5;
-  cli_atomic out;
-  int status;
-  sidecar_path(h5, path, sizeof path);
-  if ((status = cli_atomic_open(&out, "output", path)) != 0)
-    return status;
-  fprintf(out.fp,
-    "<?xml version=\"1.0\" ?>\n"
-    "<!-- written by adem-deposit: the particles of %s as points -->\n"
-    "<Xdmf Version=\"3.0\">\n"
-    "  <Domain>\n"
-    "    <Grid Name=\"particles\" GridType=\"Uniform\">\n"
-    "      <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%lu\"/>\n"
-    "      <Geometry GeometryType=\"XYZ\">\n"
-    "        <DataItem Dimensions=\"%lu 3\" NumberType=\"Float\" Precision=\"8\" "
-    "Format=\"HDF\">%s:" RESULT_PATH(RESULT_PARTICLES, RESULT_POSITION) "</DataItem>\n"
-    "      </Geometry>\n"
-    "      <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-    "        <DataItem Dimensions=\"%lu\" NumberType=\"Float\" Precision=\"8\" "
-    "Format=\"HDF\">%s:" RESULT_PATH(RESULT_PARTICLES, RESULT_RADIUS) "</DataItem>\n"
-    "      </Attribute>\n"
-    "      <Attribute Name=\"coordination\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-    "        <DataItem Dimensions=\"%lu\" NumberType=\"UInt\" Precision=\"8\" "
-    "Format=\"HDF\">%s:" RESULT_PATH(RESULT_PARTICLES, RESULT_COORDINATION) "</DataItem>\n"
-    "      </Attribute>\n"
-    "      <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n"
-    "        <DataItem Dimensions=\"%lu 3\" NumberType=\"Float\" Precision=\"8\" "
-    "Format=\"HDF\">%s:" RESULT_PATH(RESULT_PARTICLES, RESULT_VELOCITY) "</DataItem>\n"
-    "      </Attribute>\n"
-    "    </Grid>\n"
-    "  </Domain>\n"
-    "</Xdmf>\n",
-    base, (unsigned long)n, (unsigned long)n, base, (unsigned long)n, base,
-    (unsigned long)n, base, (unsigned long)n, base);
-  return cli_atomic_commit(&out);
 }
 
 /* ---------------------------------------------------------------- */
@@ -451,7 +261,7 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
       fprintf(out, ",\n  \"Z\": ");
       json_number_format(out, "%.6g", a->zstats.Z);
       fprintf(out, ",\n  \"n_in_slab\": %lu,\n  \"P_Z\": [", (unsigned long)a->zstats.n_in_slab);
-      for (k = 0; k < Z_BINS; k++) {
+      for (k = 0; k < RESULT_Z_BINS; k++) {
         fputs(k ? ", " : "", out);
         json_number_format(out, "%.6g", (double)a->Z_hist[k] / (double)a->zstats.n_in_slab);
       }
@@ -579,7 +389,7 @@ int main(int argc, char **argv)
     checkpoint_free(&ckpt);
     return CLI_EXIT_OK;
   }
-  sidecar_path(cfg.output, xdmf, sizeof xdmf);
+  result_sidecar_path(cfg.output, xdmf, sizeof xdmf);
   if (strcmp(xdmf, cfg.output) == 0) {
     cli_error("output: '%s' is also the name of its XDMF sidecar (the name with "
               ".xdmf in place of its extension): give another extension", cfg.output);
@@ -689,10 +499,34 @@ int main(int argc, char **argv)
     fputc('\n', stderr);
 
   if ((status = analyse(adem_deposit_world(dep), &cfg, &a)) == 0) {
-    status = write_result(cfg.output, &cfg, dep, &a, &snaps, wall_time);
-    if (status == 0 && (status = write_xdmf(cfg.output,
-                                            adem_world_get_view(adem_deposit_world(dep)).n)) != 0)
-      remove(cfg.output);   /* a result without its sidecar is not left either */
+    char *text = config_text(&cfg);
+    result_contents out;
+    out.dep = dep;
+    out.world = &cfg.world;
+    out.deposit = &cfg.deposit;
+    out.configuration = text;
+    out.wall_time = wall_time;
+    out.n_contacts = a.n_contacts;
+    out.ci = a.ci;
+    out.cj = a.cj;
+    out.delta = a.delta;
+    out.F_n = a.F_n;
+    out.Z_each = a.Z_each;
+    out.slab = a.slab;
+    out.slab_ok = a.slab_ok;
+    out.phi = a.phi;
+    out.Z = a.zstats.Z;
+    out.Z_hist = a.Z_hist;
+    out.phi_bed = a.phi_bed;
+    out.Z_bed = a.Z_bed;
+    out.snaps = &snaps;
+    if (text == NULL) {
+      cli_error("output: cannot write '%s': out of memory", cfg.output);
+      status = CLI_EXIT_FAILURE;
+    } else {
+      status = result_write(cfg.output, &out);
+    }
+    free(text);
     if (status == 0) {
       /* The result is complete: the checkpoint has served its purpose. */
       remove(cfg.checkpoint);

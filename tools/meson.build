@@ -8,11 +8,12 @@ adem_table_exe = executable('adem-table', 'adem-table.c', 'h5out.c', cli_sources
   install : true)
 
 # adem-deposit: the deposition (doc/model.md §8), its command line and
-# checkpoints (deposit_setup.c), its configuration (config.c) and its HDF5
-# output (h5out.c: files built in memory, written atomically).
+# checkpoints (deposit_setup.c), its configuration (config.c) and its
+# result file (result.c, on h5out.c: files built in memory, written
+# atomically).
 adem_deposit_exe = executable('adem-deposit',
-  'adem-deposit.c', 'deposit_setup.c', 'config.c', 'h5in.c', 'h5out.c',
-  'json.c', cli_sources,
+  'adem-deposit.c', 'deposit_setup.c', 'config.c', 'result.c', 'h5in.c',
+  'h5out.c', 'json.c', cli_sources,
   dependencies : [adem_dep, hdf5_dep, m_dep],
   install : true)
 
@@ -50,8 +51,8 @@ if get_option('fuzz')
 endif
 
 # adem-analyze: the packing measures of doc/model.md §9 for an existing
-# adem-deposit result; h5in.c reads HDF5 files that may be hostile, with a
-# message for every way they can be wrong (h5in.h).
+# adem-deposit result, read by result.c; h5in.c reads HDF5 files that may
+# be hostile, with a message for every way they can be wrong (h5in.h).
 adem_analyze_exe = executable('adem-analyze',
   'adem-analyze.c', 'result.c', 'h5in.c', 'h5out.c', 'json.c', cli_sources,
   dependencies : [adem_dep, hdf5_dep, gsl_dep, m_dep],

@@ -1,5 +1,12 @@
 /*
- * result.c -- reading and checking adem-deposit's result file (result.h).
+ * result.c -- adem-deposit's result file (result.h): writing it, and
+ * reading it back with every check.
+ *
+ * Both halves use the names of result.h and nothing else, so that a
+ * dataset the writer puts in one place is the one the reader looks for.
+ * The writer goes through h5out.h (a file built in memory, written
+ * atomically), the reader through h5in.h (nothing read before it is
+ * checked).
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -12,7 +19,254 @@
 
 #include "cli.h"
 #include "h5in.h"
+#include "h5out.h"
 #include "result.h"
+
+/* ------------------------------------------------------------------ */
+/* Writing                                                             */
+/* ------------------------------------------------------------------ */
+
+/* Interleaves three SoA arrays into n x 3 rows (malloc'ed; NULL if out
+   of memory). */
+static double *rows3(const double *const a[3], size_t n)
+{
+  double *out = malloc((3 * n + 1) * sizeof *out);
+  size_t i;
+  if (out == NULL)
+    return NULL;
+  for (i = 0; i < n; i++) {
+    out[3 * i] = a[0][i];
+    out[3 * i + 1] = a[1][i];
+    out[3 * i + 2] = a[2][i];
+  }
+  return out;
+}
+
+/* Indices as the file's unsigned 64-bit integers, ADEM_PACKING_WALL as
+   RESULT_WALL (malloc'ed; NULL if out of memory). */
+static unsigned long long *to_u64(const size_t *a, size_t n)
+{
+  unsigned long long *out = malloc((n + 1) * sizeof *out);
+  size_t i;
+  if (out == NULL)
+    return NULL;
+  for (i = 0; i < n; i++)
+    out[i] = a[i] == ADEM_PACKING_WALL ? RESULT_WALL : (unsigned long long)a[i];
+  return out;
+}
+
+/* The root attributes: who wrote the file, the configuration, and the
+   run's summary. */
+static int write_root(hid_t file, const result_contents *c)
+{
+  const adem_world *w = adem_deposit_world_const(c->dep);
+  adem_deposit_progress p = adem_deposit_get_progress(c->dep);
+  return h5out_attr_text(file, RESULT_ATTR_CREATOR, RESULT_CREATOR) ||
+         h5out_attr_text(file, RESULT_ATTR_VERSION, adem_version()) ||
+         h5out_attr_text(file, RESULT_ATTR_CONFIGURATION, c->configuration) ||
+         h5out_attr_text(file, "end", adem_deposit_end_name(p.end)) ||
+         h5out_attr_u64(file, "packing", (unsigned long long)
+                        adem_deposit_end_is_packing(p.end)) ||
+         h5out_attr_text(file, "rebound", adem_rebound_name(c->deposit->rebound)) ||
+         h5out_attr_text(file, "restructure",
+                         adem_restructure_name(c->deposit->restructure)) ||
+         h5out_attr_double(file, "phi_bed", c->phi_bed) ||
+         h5out_attr_double(file, "Z_bed", c->Z_bed) ||
+         h5out_attr_u64(file, "released", p.released) ||
+         h5out_attr_u64(file, "left", p.left) ||
+         h5out_attr_u64(file, "reflected", p.reflected) ||
+         h5out_attr_u64(file, "held", adem_world_get_view(w).n) ||
+         h5out_attr_u64(file, "in_flight", p.in_flight) ||
+         h5out_attr_double(file, "time", p.time) ||
+         h5out_attr_u64(file, "steps", adem_world_steps(w)) ||
+         h5out_attr_double(file, "dt", adem_world_dt(w)) ||
+         h5out_attr_u64(file, "seed", c->deposit->seed) ||
+         h5out_attr_u64(file, "threads", (unsigned long long)adem_world_get_threads(w)) ||
+         h5out_attr_u64(file, "rereleased", p.rereleased) ||
+         h5out_attr_double(file, "wall_time", c->wall_time) ||
+         h5out_attr_double(file, "Ad", adem_deposit_adhesion_number(c->world,
+                                                                     c->deposit));
+}
+
+/* /particles: the state of every particle held at the end. */
+static int write_particles(hid_t file, const result_contents *c)
+{
+  adem_world_view view = adem_world_get_view(adem_deposit_world_const(c->dep));
+  double *x = rows3(view.x, view.n), *v = rows3(view.v, view.n),
+         *om = rows3(view.omega, view.n);
+  unsigned long long *Z = to_u64(c->Z_each, view.n);
+  hid_t g = -1;
+  int failed = !x || !v || !om || !Z || (g = h5out_group(file, RESULT_PARTICLES)) < 0;
+  if (!failed)
+    failed = h5out_doubles(g, RESULT_POSITION, x, view.n, 3, "m", "centres; x, y "
+                           "wrapped into [0, L)") ||
+             h5out_doubles(g, RESULT_VELOCITY, v, view.n, 3, "m/s", NULL) ||
+             h5out_doubles(g, RESULT_ANGULAR_VELOCITY, om, view.n, 3, "rad/s", NULL) ||
+             h5out_doubles(g, RESULT_RADIUS, view.r, view.n, 1, "m", NULL) ||
+             h5out_u64s(g, RESULT_COORDINATION, Z, view.n, 1, "particle-particle "
+                        "contacts in contact (tensile necks included)");
+  if (g >= 0)
+    H5Gclose(g);
+  free(x);
+  free(v);
+  free(om);
+  free(Z);
+  return failed ? -1 : 0;
+}
+
+/* /contacts: every pair held in contact, in the order given. */
+static int write_contacts(hid_t file, const result_contents *c)
+{
+  unsigned long long *ci = to_u64(c->ci, c->n_contacts),
+                     *cj = to_u64(c->cj, c->n_contacts);
+  double *in_contact = malloc((c->n_contacts + 1) * sizeof *in_contact);
+  hid_t g = -1;
+  size_t k;
+  int failed = !ci || !cj || !in_contact ||
+               (g = h5out_group(file, RESULT_CONTACTS)) < 0;
+  for (k = 0; !failed && k < c->n_contacts; k++)
+    in_contact[k] = 1;
+  if (!failed)
+    failed = h5out_u64s(g, RESULT_CONTACT_I, ci, c->n_contacts, 1, "first particle") ||
+             h5out_u64s(g, RESULT_CONTACT_J, cj, c->n_contacts, 1, "second particle; "
+                        "18446744073709551615 (2^64 - 1) for the substrate wall") ||
+             h5out_doubles(g, RESULT_OVERLAP, c->delta, c->n_contacts, 1, "m",
+                           "delta = r_i + r_j - distance (< 0: a neck in tension)") ||
+             h5out_doubles(g, RESULT_NORMAL_FORCE, c->F_n, c->n_contacts, 1, "N",
+                           "> 0 repulsive, elastic + damping") ||
+             h5out_doubles(g, RESULT_IN_CONTACT, in_contact, c->n_contacts, 1, NULL,
+                           "1: the model holds the pair in contact (the list "
+                           "holds only such pairs)");
+  if (g >= 0)
+    H5Gclose(g);
+  free(ci);
+  free(cj);
+  free(in_contact);
+  return failed ? -1 : 0;
+}
+
+/* /analysis: the slab, phi and Z in it, and P(Z) as counts. */
+static int write_analysis(hid_t file, const result_contents *c)
+{
+  unsigned long long hist[RESULT_Z_BINS];
+  char description[128];
+  hid_t g = h5out_group(file, RESULT_ANALYSIS);
+  size_t k;
+  int failed;
+  if (g < 0)
+    return -1;
+  for (k = 0; k < RESULT_Z_BINS; k++)
+    hist[k] = c->Z_hist[k];
+  snprintf(description, sizeof description, "particles in the slab with Z = 0, "
+           "1, ...; the last entry counts Z >= %d", RESULT_Z_BINS - 1);
+  failed = h5out_attr_double(g, RESULT_ATTR_SLAB_Z_LO, c->slab.z_lo) ||
+           h5out_attr_double(g, RESULT_ATTR_SLAB_Z_HI, c->slab.z_hi) ||
+           h5out_attr_double(g, RESULT_ATTR_PHI, c->slab_ok ? c->phi : NAN) ||
+           h5out_attr_double(g, RESULT_ATTR_Z, c->slab_ok ? c->Z : NAN) ||
+           h5out_u64s(g, RESULT_P_Z_COUNTS, hist, RESULT_Z_BINS, 1, description);
+  H5Gclose(g);
+  return failed ? -1 : 0;
+}
+
+/* /snapshots/000000, 000001, ...: the positions kept during the run; the
+   group only if there is one. */
+static int write_snapshots(hid_t file, const result_contents *c)
+{
+  hid_t g;
+  size_t k;
+  int failed = 0;
+  for (k = 0; !failed && k < c->snaps->count; k++) {
+    const snapshot *sn = &c->snaps->items[k];
+    char name[64];
+    if (k == 0 && (g = h5out_group(file, RESULT_SNAPSHOTS)) >= 0)
+      H5Gclose(g);
+    snprintf(name, sizeof name, RESULT_SNAPSHOTS "/%06lu", (unsigned long)k);
+    failed = (g = h5out_group(file, name)) < 0;
+    if (!failed) {
+      failed = h5out_attr_u64(g, "step", sn->steps) ||
+               h5out_attr_double(g, "time", sn->time) ||
+               h5out_doubles(g, RESULT_POSITION, sn->x, sn->n, 3, "m", NULL);
+      H5Gclose(g);
+    }
+  }
+  return failed ? -1 : 0;
+}
+
+void result_sidecar_path(const char *h5, char *xdmf, size_t size)
+{
+  const char *dot = strrchr(h5, '.'), *slash = strrchr(h5, '/');
+  size_t stem = (dot && (!slash || dot > slash)) ? (size_t)(dot - h5) : strlen(h5);
+  snprintf(xdmf, size, "%.*s.xdmf", (int)stem, h5);
+}
+
+/* The XDMF sidecar of the result h5 with n particles: /particles as
+   points, their radius, coordination and velocity as node values. */
+static int write_xdmf(const char *h5, size_t n)
+{
+  size_t size = strlen(h5) + sizeof ".xdmf";
+  char *path = malloc(size);
+  const char *slash = strrchr(h5, '/'), *base = slash ? slash + 1 : h5;
+  cli_atomic out;
+  int status;
+  if (path == NULL) {
+    cli_error("output: cannot write the XDMF sidecar of '%s': out of memory", h5);
+    return CLI_EXIT_FAILURE;
+  }
+  result_sidecar_path(h5, path, size);
+  status = cli_atomic_open(&out, "output", path);
+  free(path);
+  if (status != 0)
+    return status;
+  fprintf(out.fp,
+    "<?xml version=\"1.0\" ?>\n"
+    "<!-- written by adem-deposit: the particles of %s as points -->\n"
+    "<Xdmf Version=\"3.0\">\n"
+    "  <Domain>\n"
+    "    <Grid Name=\"particles\" GridType=\"Uniform\">\n"
+    "      <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%lu\"/>\n"
+    "      <Geometry GeometryType=\"XYZ\">\n"
+    "        <DataItem Dimensions=\"%lu 3\" NumberType=\"Float\" Precision=\"8\" "
+    "Format=\"HDF\">%s:" RESULT_PATH(RESULT_PARTICLES, RESULT_POSITION) "</DataItem>\n"
+    "      </Geometry>\n"
+    "      <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+    "        <DataItem Dimensions=\"%lu\" NumberType=\"Float\" Precision=\"8\" "
+    "Format=\"HDF\">%s:" RESULT_PATH(RESULT_PARTICLES, RESULT_RADIUS) "</DataItem>\n"
+    "      </Attribute>\n"
+    "      <Attribute Name=\"coordination\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+    "        <DataItem Dimensions=\"%lu\" NumberType=\"UInt\" Precision=\"8\" "
+    "Format=\"HDF\">%s:" RESULT_PATH(RESULT_PARTICLES, RESULT_COORDINATION) "</DataItem>\n"
+    "      </Attribute>\n"
+    "      <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n"
+    "        <DataItem Dimensions=\"%lu 3\" NumberType=\"Float\" Precision=\"8\" "
+    "Format=\"HDF\">%s:" RESULT_PATH(RESULT_PARTICLES, RESULT_VELOCITY) "</DataItem>\n"
+    "      </Attribute>\n"
+    "    </Grid>\n"
+    "  </Domain>\n"
+    "</Xdmf>\n",
+    base, (unsigned long)n, (unsigned long)n, base, (unsigned long)n, base,
+    (unsigned long)n, base, (unsigned long)n, base);
+  return cli_atomic_commit(&out);
+}
+
+int result_write(const char *path, const result_contents *c)
+{
+  hid_t file = h5out_create();
+  int failed = file < 0 || write_root(file, c) || write_particles(file, c) ||
+               write_contacts(file, c) || write_analysis(file, c) ||
+               write_snapshots(file, c),
+      status;
+  if ((status = h5out_commit(file, failed, "output", path)) != 0)
+    return status;
+  status = write_xdmf(path,
+                      adem_world_get_view(adem_deposit_world_const(c->dep)).n);
+  if (status != 0)
+    remove(path);   /* a result without its sidecar is not left either */
+  return status;
+}
+
+/* ------------------------------------------------------------------ */
+/* Reading                                                             */
+/* ------------------------------------------------------------------ */
 
 void result_free(result *res)
 {

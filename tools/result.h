@@ -1,14 +1,18 @@
 /*
  * result.h -- the result file of adem-deposit, in one place: the names
- * of its groups, datasets and attributes, which the writer
- * (adem-deposit.c, write_result()) and the reader here both use, and
- * the reader with its checks (adem-analyze).  Tool-internal.
+ * of its groups, datasets and attributes, the writer (result_write(),
+ * adem-deposit) and the reader with its checks (result_read(),
+ * adem-analyze), all in result.c.  Tool-internal.
  *
  * The file:
  *
  *   /                      attributes creator ("adem-deposit"),
  *                          adem_version, configuration (the run's
- *                          'key = value' lines), and the run's summary
+ *                          'key = value' lines), and the run's summary:
+ *                          end, packing, rebound, restructure, phi_bed,
+ *                          Z_bed, released, left, reflected, held,
+ *                          in_flight, time, steps, dt, seed, threads,
+ *                          rereleased, wall_time, Ad
  *   /particles/position    n x 3 doubles, m
  *   /particles/radius      n doubles, m
  *   /particles/...         velocity, angular_velocity, coordination
@@ -18,20 +22,31 @@
  *   /contacts/normal_force m doubles, N
  *   /contacts/overlap      m doubles, m
  *   /analysis              attributes slab_z_lo, slab_z_hi, phi, Z and the
- *                          dataset P_Z_counts: adem-deposit's own analysis
+ *                          dataset P_Z_counts (RESULT_Z_BINS counts):
+ *                          adem-deposit's own analysis
  *   /snapshots/NNNNNN      attributes step, time; dataset position
  *
- * The reader trusts nothing in the file (h5in.h): a file that is not an
- * adem-deposit result, a dataset missing or of the wrong type or shape,
- * or values that make no sense (NaN positions, radii <= 0, a centre
- * below the substrate, a contact index out of range, a contact listed
- * twice) are refused with a message naming the file, the object and the
- * problem.
+ * Beside it the writer puts an XDMF sidecar (the name with .xdmf in place
+ * of its extension, result_sidecar_path()) that shows /particles to
+ * ParaView and VisIt as points.
+ *
+ * The writer stores numbers as little-endian IEEE doubles and unsigned
+ * 64-bit integers, and every non-empty dataset with a Fletcher-32
+ * checksum (h5out.h).  The reader trusts nothing in the file (h5in.h): a
+ * file that is not an adem-deposit result, a dataset missing or of the
+ * wrong type or shape, or values that make no sense (NaN positions,
+ * radii <= 0, a centre below the substrate, a contact index out of
+ * range, a contact listed twice) are refused with a message naming the
+ * file, the object and the problem.
  */
 #ifndef ADEM_TOOLS_RESULT_H
 #define ADEM_TOOLS_RESULT_H
 
 #include <stddef.h>
+
+#include <adem/adem.h>
+
+#include "deposit_setup.h"   /* snapshots */
 
 /* The creator attribute of a result. */
 #define RESULT_CREATOR "adem-deposit"
@@ -71,6 +86,53 @@
 
 /* The j of a wall contact: 2^64 - 1. */
 #define RESULT_WALL 18446744073709551615ULL
+
+/* Entries of P_Z_counts: Z = 0 ... RESULT_Z_BINS - 2, and the last one
+   for Z >= RESULT_Z_BINS - 1. */
+#define RESULT_Z_BINS 13
+
+/*
+ * What result_write() writes: a finished deposition, the configuration
+ * it ran with, and adem-deposit's analysis of it.  The writer only reads
+ * what the pointers point at, during the call.
+ */
+typedef struct result_contents {
+  const adem_deposit *dep;          /* the run: particles, progress, world */
+  const adem_world_def *world;      /* the configuration's world and */
+  const adem_deposit_def *deposit;  /* deposition (rebound, restructure,
+                                       seed, and with world the Ad) */
+  const char *configuration;        /* the same as 'key = value' lines */
+  double wall_time;                 /* of the run, s */
+  /* The contacts the model holds in contact, wall contacts included. */
+  size_t n_contacts;
+  const size_t *ci, *cj;            /* cj = ADEM_PACKING_WALL: the substrate */
+  const double *delta;              /* overlaps, m */
+  const double *F_n;                /* normal forces, N */
+  const size_t *Z_each;             /* per particle: its particle-particle
+                                       contacts */
+  /* The bulk slab and what was measured in it.  slab_ok = 0: the bed
+     was too thin for one; phi and Z are then written as NaN. */
+  adem_packing_slab slab;
+  int slab_ok;
+  double phi, Z;
+  const size_t *Z_hist;             /* RESULT_Z_BINS counts (P_Z_counts) */
+  double phi_bed, Z_bed;            /* of the whole bed (root attributes) */
+  const snapshots *snaps;           /* the positions kept during the run */
+} result_contents;
+
+/*
+ * Writes the result to path and its XDMF sidecar beside it, each
+ * atomically (h5out_commit(), cli_atomic): the file is built in memory
+ * and renamed into place when complete.  If the sidecar cannot be
+ * written, the HDF5 file is removed again, so that a result is never
+ * left without it.  Returns 0, or CLI_EXIT_FAILURE with the message
+ * printed ("adem-deposit: output: cannot write '<path>': ...").
+ */
+int result_write(const char *path, const result_contents *c);
+
+/* The sidecar's name for the result h5: "dir/name.h5" -> "dir/name.xdmf"
+   (a name without an extension gets ".xdmf" added), in xdmf[0 .. size). */
+void result_sidecar_path(const char *h5, char *xdmf, size_t size);
 
 /* What a result file holds, read and checked. */
 typedef struct result {
