@@ -310,9 +310,9 @@ static adem_status not_finite(adem_error *err, const char *axis, size_t k,
 {
   char field[32];
   snprintf(field, sizeof field, "%s[%lu]", axis, (unsigned long)k);
-  return adem_error_set_field(err, ADEM_EINVAL, field, ADEM_RULE_FINITE,
-                              "%s = %g is not finite: particle coordinates "
-                              "must be finite", field, v);
+  return adem_error_set_field(err, field, ADEM_RULE_FINITE,
+                              "particle coordinates must be finite",
+                              "%s = %g is not finite", field, v);
 }
 
 /* Checks the spheres one by one and finds r_max and the z extent. */
@@ -343,10 +343,10 @@ static adem_status check_input(const adem_cells *c, size_t n, const double *x,
     if (!(z[k] >= c->def.z_min)) {
       char field[32];
       snprintf(field, sizeof field, "z[%lu]", (unsigned long)k);
-      return adem_error_set_field(err, ADEM_EINVAL, field, ADEM_RULE_RANGE,
+      return adem_error_set_field(err, field, ADEM_RULE_RANGE,
+                                  "a particle centre must lie at z >= z_min",
                                   "%s = %g is below the substrate wall "
-                                  "cells.z_min = %g: a particle centre must "
-                                  "lie at z >= z_min", field, z[k],
+                                  "cells.z_min = %g", field, z[k],
                                   c->def.z_min);
     }
     if (!(r[k] > 0 && r[k] < INFINITY)) {
@@ -576,13 +576,15 @@ adem_status adem_cells_build(adem_cells *c, size_t n, const double *x,
     c_max = 2 * r_max + c->def.range + c->def.skin;
     if (!(c->def.L_x >= 2 * c_max) || !(c->def.L_y >= 2 * c_max)) {
       int in_x = !(c->def.L_x >= 2 * c_max);
-      return adem_error_set_field(err, ADEM_EINVAL, in_x ? "cells.L_x" : "cells.L_y",
-                            ADEM_RULE_RANGE,
-                            "cells.%s = %g is too small for the minimum image: "
-                            "the box period must be at least "
-                            "2 (2 r_max + range + skin) = %g m (r_max = %g m)",
-                            in_x ? "L_x" : "L_y",
-                            in_x ? c->def.L_x : c->def.L_y, 2 * c_max, r_max);
+      char allowed[ADEM_ERROR_MESSAGE_SIZE];
+      snprintf(allowed, sizeof allowed, "the box period must be at least "
+               "2 (2 r_max + range + skin) = %g m (r_max = %g m)", 2 * c_max,
+               r_max);
+      return adem_error_set_field(err, in_x ? "cells.L_x" : "cells.L_y",
+                                  ADEM_RULE_RANGE, allowed,
+                                  "%s = %g is too small for the minimum image",
+                                  in_x ? "cells.L_x" : "cells.L_y",
+                                  in_x ? c->def.L_x : c->def.L_y);
     }
     status = reserve_particles(c, n, err);
     if (status)

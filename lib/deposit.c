@@ -152,51 +152,61 @@ adem_status adem_deposit_def_validate(const adem_deposit_def *def,
   if ((status = adem_world_def_validate(world, err)))
     return status;
   if (def->N < 1 || def->N > 100000000)
-    return adem_error_set(err, ADEM_EINVAL, "N = %lu is out of range: the number "
-                          "of spheres must be in [1, 1e8]", (unsigned long)def->N);
+    return adem_error_set_field(err, "N", ADEM_RULE_RANGE,
+                                "the number of spheres must be in [1, 1e8]",
+                                "N = %lu is out of range", (unsigned long)def->N);
   if (!(def->r_p > 0 && def->r_p < INFINITY))
-    return adem_error_set(err, ADEM_EINVAL, "r_p = %g is out of range: the radius "
-                          "(m) must be > 0 and finite", def->r_p);
+    return adem_error_range(err, NULL, "r_p", def->r_p, ADEM_RULE_POSITIVE,
+                            "the radius (m) must be > 0 and finite");
   if (world->r_min != def->r_p || world->r_max != def->r_p)
     return adem_error_set(err, ADEM_EINVAL, "r_p = %g m does not match the world's "
                           "radius range [%g, %g] m: set r_min = r_max = r_p",
                           def->r_p, world->r_min, world->r_max);
   if (!(def->U0 > 0 && def->U0 < INFINITY))
-    return adem_error_set(err, ADEM_EINVAL, "U0 = %g is out of range: the release "
-                          "speed (m/s) must be > 0 and finite", def->U0);
+    return adem_error_range(err, NULL, "U0", def->U0, ADEM_RULE_POSITIVE,
+                            "the release speed (m/s) must be > 0 and finite");
   if (!nonneg_finite(def->H))
-    return adem_error_set(err, ADEM_EINVAL, "H = %g is out of range: the release "
-                          "height (m) must be > 0 (or 0: 4 L) and finite", def->H);
+    return adem_error_range(err, NULL, "H", def->H, ADEM_RULE_NONNEGATIVE,
+                            "the release height (m) must be > 0 (or 0: 4 L) "
+                            "and finite");
   if (!nonneg_finite(def->release_interval))
-    return adem_error_set(err, ADEM_EINVAL, "release_interval = %g is out of range: "
-                          "it must be > 0 s (or 0: (H/U0)/50) and finite",
-                          def->release_interval);
+    return adem_error_range(err, NULL, "release_interval", def->release_interval,
+                            ADEM_RULE_NONNEGATIVE,
+                            "it must be > 0 s (or 0: (H/U0)/50) and finite");
   if (!nonneg_finite(def->top_gap))
-    return adem_error_set(err, ADEM_EINVAL, "top_gap = %g is out of range: it must "
-                          "be > 0 m (or 0: 4 r_p) and finite", def->top_gap);
+    return adem_error_range(err, NULL, "top_gap", def->top_gap,
+                            ADEM_RULE_NONNEGATIVE,
+                            "it must be > 0 m (or 0: 4 r_p) and finite");
   if (!nonneg_finite(def->rest_window))
-    return adem_error_set(err, ADEM_EINVAL, "rest_window = %g is out of range: it "
-                          "must be > 0 s (or 0: 100 oscillation periods) and finite",
-                          def->rest_window);
+    return adem_error_range(err, NULL, "rest_window", def->rest_window,
+                            ADEM_RULE_NONNEGATIVE,
+                            "it must be > 0 s (or 0: 100 oscillation periods) "
+                            "and finite");
   if (!nonneg_finite(def->rest_energy_fraction))
-    return adem_error_set(err, ADEM_EINVAL, "rest_energy_fraction = %g is out of "
-                          "range: it must be >= 0 and finite", def->rest_energy_fraction);
+    return adem_error_range(err, NULL, "rest_energy_fraction",
+                            def->rest_energy_fraction, ADEM_RULE_NONNEGATIVE,
+                            "it must be >= 0 and finite");
   if (!(def->rest_in_flight >= 0 && def->rest_in_flight <= 1))
-    return adem_error_set(err, ADEM_EINVAL, "rest_in_flight = %g is out of range: "
-                          "the fraction of spheres that may be in flight at rest "
-                          "must be in [0, 1]", def->rest_in_flight);
+    return adem_error_range(err, NULL, "rest_in_flight", def->rest_in_flight,
+                            ADEM_RULE_RANGE,
+                            "the fraction of spheres that may be in flight at "
+                            "rest must be in [0, 1]");
   if (!nonneg_finite(def->time_limit))
-    return adem_error_set(err, ADEM_EINVAL, "time_limit = %g is out of range: it "
-                          "must be > 0 s (or 0: the default) and finite", def->time_limit);
+    return adem_error_range(err, NULL, "time_limit", def->time_limit,
+                            ADEM_RULE_NONNEGATIVE,
+                            "it must be > 0 s (or 0: the default) and finite");
   if (adem_rebound_name(def->rebound) == NULL)
-    return adem_error_set(err, ADEM_EINVAL, "rebound = %d is out of range: the "
-                          "rebound rule must be ADEM_REBOUND_REMOVE (0), "
-                          "ADEM_REBOUND_RERELEASE (1) or ADEM_REBOUND_LID (2)",
-                          (int)def->rebound);
+    return adem_error_set_field(err, "rebound", ADEM_RULE_CHOICE,
+                                "the rebound rule must be ADEM_REBOUND_REMOVE "
+                                "(0), ADEM_REBOUND_RERELEASE (1) or "
+                                "ADEM_REBOUND_LID (2)",
+                                "rebound = %d is out of range", (int)def->rebound);
   if (adem_restructure_name(def->restructure) == NULL)
-    return adem_error_set(err, ADEM_EINVAL, "restructure = %d is out of range: "
-                          "it must be ADEM_RESTRUCTURE_DYNAMICS (0) or "
-                          "ADEM_RESTRUCTURE_NONE (1)", (int)def->restructure);
+    return adem_error_set_field(err, "restructure", ADEM_RULE_CHOICE,
+                                "it must be ADEM_RESTRUCTURE_DYNAMICS (0) or "
+                                "ADEM_RESTRUCTURE_NONE (1)",
+                                "restructure = %d is out of range",
+                                (int)def->restructure);
   if (!world->wall)
     return adem_error_set(err, ADEM_EINVAL, "wall = 0: a deposition needs the "
                           "substrate wall (wall = 1)");
@@ -205,10 +215,13 @@ adem_status adem_deposit_def_validate(const adem_deposit_def *def,
                           "without it (w = 0) there is no oscillation period; "
                           "give rest_window in seconds");
   H = def->H > 0 ? def->H : 4.0 * world->L_x;
-  if (H <= 2.0 * def->r_p)
-    return adem_error_set(err, ADEM_EINVAL, "H = %g m is too low: the release "
-                          "height must exceed the diameter 2 r_p = %g m",
-                          H, 2.0 * def->r_p);
+  if (H <= 2.0 * def->r_p) {
+    char allowed[ADEM_ERROR_MESSAGE_SIZE];
+    snprintf(allowed, sizeof allowed, "the release height must exceed the "
+             "diameter 2 r_p = %g m", 2.0 * def->r_p);
+    return adem_error_set_field(err, "H", ADEM_RULE_RANGE, allowed,
+                                "H = %g m is too low", H);
+  }
   volume = (double)def->N * (4.0 / 3.0) * M_PI * pow(def->r_p, 3);
   if (volume > 0.64 * world->L_x * world->L_y * H)
     return adem_error_set(err, ADEM_EINVAL, "N = %lu spheres of radius %g m cannot "

@@ -1,15 +1,22 @@
 /*
  * error.c -- status strings and the one place where messages are written.
  *
- * Every validation in the library ends in adem_error_set() (declared in
- * error_priv.h): it formats the message into the caller's adem_error, if the
- * caller gave one, and returns the status so that a check reads
+ * Every validation in the library ends in one of the functions declared in
+ * error_priv.h.  Each formats the message into the caller's adem_error, if
+ * the caller gave one, and returns the status, so that a check reads
  *
- *     if (!(E > 0)) return adem_error_set(err, ADEM_EINVAL, "...", E);
+ *     if (!(E > 0))
+ *       return adem_error_range(err, "material", "E", E, ADEM_RULE_POSITIVE,
+ *                               "Young's modulus (Pa) must be > 0 and finite");
  *
- * A check of one parameter's range writes adem_error_range() instead,
- * which also fills err->field, err->rule and err->allowed (adem/error.h);
- * adem_error_set_field() does so for other rules (a choice among names).
+ * A check of one parameter's rule names the parameter, the rule and what
+ * the rule allows in err->field, err->rule and err->allowed, each given by
+ * the check itself: adem_error_range() for a double out of its range,
+ * adem_error_set_field() for any other value or wording.  adem_error_set()
+ * is for failures that are no one parameter's rule (a NULL pointer, memory,
+ * parameters that contradict each other, a damaged file); it leaves field
+ * and allowed empty and rule ADEM_RULE_NONE.  No function reads a message
+ * back to learn what failed.
  *
  * This is GSL's "one gsl_error() choke point", without the global handler:
  * adem never prints and never aborts.
@@ -43,31 +50,6 @@ static void clear_field(adem_error *err)
   err->allowed[0] = '\0';
 }
 
-/*
- * A message in the library's range form, "<field> = <value> is out of
- * range: <allowed>", names its parameter and its rule: both are copied
- * into err->field and err->allowed (rule ADEM_RULE_RANGE), so that a
- * check written with adem_error_set() alone is as structured as one
- * written with adem_error_range().  field is the first word, and must be
- * followed by " = ".
- */
-static void fields_from_range_form(adem_error *err)
-{
-  static const char equals[] = " = ", range[] = " is out of range: ";
-  const char *eq = strstr(err->message, equals), *rule;
-  size_t len;
-  if (eq == NULL || eq == err->message ||
-      (rule = strstr(eq, range)) == NULL)
-    return;
-  len = (size_t)(eq - err->message);
-  if (memchr(err->message, ' ', len) != NULL || len >= sizeof err->field)
-    return;
-  memcpy(err->field, err->message, len);
-  err->field[len] = '\0';
-  err->rule = ADEM_RULE_RANGE;
-  snprintf(err->allowed, sizeof err->allowed, "%s", rule + strlen(range));
-}
-
 /* The status and the message, and no field or rule yet. */
 static void set_message(adem_error *err, adem_status status, const char *format,
                         va_list args)
@@ -85,24 +67,29 @@ adem_status adem_error_set(adem_error *err, adem_status status,
     va_start(args, format);
     set_message(err, status, format, args);
     va_end(args);
-    fields_from_range_form(err);
   }
   return status;
 }
 
-adem_status adem_error_set_field(adem_error *err, adem_status status,
-                                 const char *field, adem_rule rule,
+adem_status adem_error_set_field(adem_error *err, const char *field,
+                                 adem_rule rule, const char *allowed,
                                  const char *format, ...)
 {
   if (err != NULL) {
     va_list args;
+    size_t len;
     va_start(args, format);
-    set_message(err, status, format, args);
+    set_message(err, ADEM_EINVAL, format, args);
     va_end(args);
+    /* The rule in words ends the message, from the caller's text: a long
+       rule is cut only where the message's own room ends. */
+    len = strlen(err->message);
+    snprintf(err->message + len, sizeof err->message - len, ": %s", allowed);
     snprintf(err->field, sizeof err->field, "%s", field);
     err->rule = rule;
+    snprintf(err->allowed, sizeof err->allowed, "%s", allowed);
   }
-  return status;
+  return ADEM_EINVAL;
 }
 
 adem_status adem_error_range(adem_error *err, const char *object,

@@ -83,22 +83,22 @@ adem_status adem_jkr_pair_effective(double R, double m_eff, double E_eff,
 {
   adem_pair p;
   if (!positive_finite(R))
-    return adem_error_set(err, ADEM_EINVAL, "pair.R = %g is out of range: the "
-                          "effective radius (m) must be > 0 and finite", R);
+    return adem_error_range(err, "pair", "R", R, ADEM_RULE_POSITIVE,
+                            "the effective radius (m) must be > 0 and finite");
   if (!positive_finite(m_eff))
-    return adem_error_set(err, ADEM_EINVAL, "pair.m_eff = %g is out of range: "
-                          "the effective mass (kg) must be > 0 and finite", m_eff);
+    return adem_error_range(err, "pair", "m_eff", m_eff, ADEM_RULE_POSITIVE,
+                            "the effective mass (kg) must be > 0 and finite");
   if (!positive_finite(E_eff))
-    return adem_error_set(err, ADEM_EINVAL, "pair.E_eff = %g is out of range: "
-                          "the effective modulus (Pa) must be > 0 and finite",
-                          E_eff);
+    return adem_error_range(err, "pair", "E_eff", E_eff, ADEM_RULE_POSITIVE,
+                            "the effective modulus (Pa) must be > 0 and finite");
   if (!positive_finite(G_eff))
-    return adem_error_set(err, ADEM_EINVAL, "pair.G_eff = %g is out of range: "
-                          "the effective shear modulus (Pa) must be > 0 and "
-                          "finite", G_eff);
+    return adem_error_range(err, "pair", "G_eff", G_eff, ADEM_RULE_POSITIVE,
+                            "the effective shear modulus (Pa) must be > 0 and "
+                            "finite");
   if (!(w >= 0 && w < INFINITY))
-    return adem_error_set(err, ADEM_EINVAL, "pair.w = %g is out of range: the "
-                          "work of adhesion (J/m^2) must be >= 0 and finite", w);
+    return adem_error_range(err, "pair", "w", w, ADEM_RULE_NONNEGATIVE,
+                            "the work of adhesion (J/m^2) must be >= 0 and "
+                            "finite");
   p.R = R;
   p.m_eff = m_eff;
   p.E_eff = E_eff;
@@ -121,8 +121,8 @@ adem_status adem_jkr_pair_effective(double R, double m_eff, double E_eff,
 static adem_status check_radius(double r, const char *name, adem_error *err)
 {
   if (!positive_finite(r))
-    return adem_error_set(err, ADEM_EINVAL, "%s = %g is out of range: the "
-                          "radius (m) must be > 0 and finite", name, r);
+    return adem_error_range(err, NULL, name, r, ADEM_RULE_POSITIVE,
+                            "the radius (m) must be > 0 and finite");
   return ADEM_OK;
 }
 
@@ -443,15 +443,14 @@ adem_jkr_table *adem_jkr_table_alloc(size_t n, double d_max, adem_error *err)
   int failed;
 
   if (n < 16 || n > 10000000) {
-    adem_error_set(err, ADEM_EINVAL, "table n = %lu is out of range: the "
-                   "number of knots must be in [16, 10000000]",
-                   (unsigned long)n);
+    adem_error_set_field(err, "table n", ADEM_RULE_RANGE,
+                         "the number of knots must be in [16, 10000000]",
+                         "table n = %lu is out of range", (unsigned long)n);
     return NULL;
   }
   if (!(d_max > 0 && d_max <= 1e6)) {
-    adem_error_set(err, ADEM_EINVAL, "table d_max = %g is out of range: the "
-                   "largest tabulated delta/delta_C must be in (0, 1e6]",
-                   d_max);
+    adem_error_range(err, NULL, "table d_max", d_max, ADEM_RULE_RANGE,
+                     "the largest tabulated delta/delta_C must be in (0, 1e6]");
     return NULL;
   }
   table = calloc(1, sizeof *table);

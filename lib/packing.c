@@ -23,6 +23,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include <gsl/gsl_sort_double.h>
@@ -88,17 +89,14 @@ static adem_status check_box(const char *func, const adem_packing_box *box,
   if (box == NULL)
     return adem_error_set(err, ADEM_EINVAL, "%s: box is NULL", func);
   if (!(box->L_x > 0 && box->L_x < INFINITY))
-    return adem_error_set(err, ADEM_EINVAL, "box.L_x = %g is out of range: "
-                          "the box period in x (m) must be > 0 and finite",
-                          box->L_x);
+    return adem_error_range(err, "box", "L_x", box->L_x, ADEM_RULE_POSITIVE,
+                            "the box period in x (m) must be > 0 and finite");
   if (!(box->L_y > 0 && box->L_y < INFINITY))
-    return adem_error_set(err, ADEM_EINVAL, "box.L_y = %g is out of range: "
-                          "the box period in y (m) must be > 0 and finite",
-                          box->L_y);
+    return adem_error_range(err, "box", "L_y", box->L_y, ADEM_RULE_POSITIVE,
+                            "the box period in y (m) must be > 0 and finite");
   if (!is_finite(box->z_wall))
-    return adem_error_set(err, ADEM_EINVAL, "box.z_wall = %g is out of range: "
-                          "the height of the wall (m) must be finite",
-                          box->z_wall);
+    return adem_error_range(err, "box", "z_wall", box->z_wall, ADEM_RULE_FINITE,
+                            "the height of the wall (m) must be finite");
   return ADEM_OK;
 }
 
@@ -108,17 +106,15 @@ static adem_status check_slab(const char *func, const adem_packing_slab *slab,
   if (slab == NULL)
     return adem_error_set(err, ADEM_EINVAL, "%s: slab is NULL", func);
   if (!is_finite(slab->z_lo))
-    return adem_error_set(err, ADEM_EINVAL, "slab.z_lo = %g is out of range: "
-                          "the bottom of the slab (m) must be finite",
-                          slab->z_lo);
+    return adem_error_range(err, "slab", "z_lo", slab->z_lo, ADEM_RULE_FINITE,
+                            "the bottom of the slab (m) must be finite");
   if (!is_finite(slab->z_hi))
-    return adem_error_set(err, ADEM_EINVAL, "slab.z_hi = %g is out of range: "
-                          "the top of the slab (m) must be finite",
-                          slab->z_hi);
+    return adem_error_range(err, "slab", "z_hi", slab->z_hi, ADEM_RULE_FINITE,
+                            "the top of the slab (m) must be finite");
   if (!(slab->z_hi > slab->z_lo))
-    return adem_error_set(err, ADEM_EINVAL, "slab.z_hi = %g is out of range: "
-                          "the top of the slab (m) must be > slab.z_lo = %g",
-                          slab->z_hi, slab->z_lo);
+    return adem_error_range(err, "slab", "z_hi", slab->z_hi, ADEM_RULE_RANGE,
+                            "the top of the slab (m) must be > slab.z_lo = %g",
+                            slab->z_lo);
   return ADEM_OK;
 }
 
@@ -131,14 +127,20 @@ static adem_status check_heights(const char *func, size_t n, const double *z,
     return adem_error_set(err, ADEM_EINVAL, "%s: z is NULL with n = %lu "
                           "particles", func, (unsigned long)n);
   for (k = 0; k < n; k++) {
-    if (!is_finite(z[k]))
-      return adem_error_set(err, ADEM_EINVAL, "z[%lu] = %g is not finite: "
-                            "centre heights (m) must be finite",
-                            (unsigned long)k, z[k]);
-    if (box != NULL && !(z[k] >= box->z_wall))
-      return adem_error_set(err, ADEM_EINVAL, "z[%lu] = %g is below the wall "
-                            "box.z_wall = %g: a centre must lie at z >= z_wall",
-                            (unsigned long)k, z[k], box->z_wall);
+    char field[32];
+    if (!is_finite(z[k])) {
+      snprintf(field, sizeof field, "z[%lu]", (unsigned long)k);
+      return adem_error_set_field(err, field, ADEM_RULE_FINITE,
+                                  "centre heights (m) must be finite",
+                                  "%s = %g is not finite", field, z[k]);
+    }
+    if (box != NULL && !(z[k] >= box->z_wall)) {
+      snprintf(field, sizeof field, "z[%lu]", (unsigned long)k);
+      return adem_error_set_field(err, field, ADEM_RULE_RANGE,
+                                  "a centre must lie at z >= z_wall",
+                                  "%s = %g is below the wall box.z_wall = %g",
+                                  field, z[k], box->z_wall);
+    }
   }
   return ADEM_OK;
 }
@@ -159,10 +161,12 @@ static adem_status check_spheres(const char *func, size_t n, const double *z,
     return adem_error_set(err, ADEM_EINVAL, "%s: r is NULL with n = %lu "
                           "particles", func, (unsigned long)n);
   for (k = 0; k < n; k++)
-    if (!(r[k] > 0 && r[k] < INFINITY))
-      return adem_error_set(err, ADEM_EINVAL, "r[%lu] = %g is out of range: "
-                            "a radius (m) must be > 0 and finite",
-                            (unsigned long)k, r[k]);
+    if (!(r[k] > 0 && r[k] < INFINITY)) {
+      char field[32];
+      snprintf(field, sizeof field, "r[%lu]", (unsigned long)k);
+      return adem_error_range(err, NULL, field, r[k], ADEM_RULE_POSITIVE,
+                              "a radius (m) must be > 0 and finite");
+    }
   return ADEM_OK;
 }
 
@@ -187,30 +191,44 @@ static adem_status check_contacts(const char *func, size_t n,
                           (unsigned long)m);
   for (c = 0; c < m; c++) {
     size_t i = contacts->i[c], j = contacts->j[c];
-    if (i == ADEM_PACKING_WALL)
-      return adem_error_set(err, ADEM_EINVAL, "contacts.i[%lu] = "
-                            "ADEM_PACKING_WALL is out of range: only j may "
-                            "mark the wall; i must be a particle index < n = %lu",
-                            (unsigned long)c, (unsigned long)n);
-    if (i >= n)
-      return adem_error_set(err, ADEM_EINVAL, "contacts.i[%lu] = %lu is out "
-                            "of range: it must be a particle index < n = %lu",
-                            (unsigned long)c, (unsigned long)i,
-                            (unsigned long)n);
-    if (j != ADEM_PACKING_WALL && j >= n)
-      return adem_error_set(err, ADEM_EINVAL, "contacts.j[%lu] = %lu is out "
-                            "of range: it must be a particle index < n = %lu "
-                            "or ADEM_PACKING_WALL", (unsigned long)c,
-                            (unsigned long)j, (unsigned long)n);
-    if (j == i)
-      return adem_error_set(err, ADEM_EINVAL, "contacts.j[%lu] = %lu equals "
-                            "contacts.i[%lu]: a particle cannot be in contact "
-                            "with itself", (unsigned long)c, (unsigned long)j,
-                            (unsigned long)c);
-    if (need_F && !is_finite(contacts->F_n[c]))
-      return adem_error_set(err, ADEM_EINVAL, "contacts.F_n[%lu] = %g is not "
-                            "finite: contact forces (N) must be finite",
-                            (unsigned long)c, contacts->F_n[c]);
+    char field[48], allowed[ADEM_ERROR_ALLOWED_SIZE];
+    if (i == ADEM_PACKING_WALL || i >= n) {
+      snprintf(field, sizeof field, "contacts.i[%lu]", (unsigned long)c);
+      if (i == ADEM_PACKING_WALL) {
+        snprintf(allowed, sizeof allowed, "only j may mark the wall; i must "
+                 "be a particle index < n = %lu", (unsigned long)n);
+        return adem_error_set_field(err, field, ADEM_RULE_RANGE, allowed,
+                                    "%s = ADEM_PACKING_WALL is out of range",
+                                    field);
+      }
+      snprintf(allowed, sizeof allowed, "it must be a particle index < n = %lu",
+               (unsigned long)n);
+      return adem_error_set_field(err, field, ADEM_RULE_RANGE, allowed,
+                                  "%s = %lu is out of range", field,
+                                  (unsigned long)i);
+    }
+    if (j != ADEM_PACKING_WALL && j >= n) {
+      snprintf(field, sizeof field, "contacts.j[%lu]", (unsigned long)c);
+      snprintf(allowed, sizeof allowed, "it must be a particle index < n = %lu "
+               "or ADEM_PACKING_WALL", (unsigned long)n);
+      return adem_error_set_field(err, field, ADEM_RULE_RANGE, allowed,
+                                  "%s = %lu is out of range", field,
+                                  (unsigned long)j);
+    }
+    if (j == i) {
+      snprintf(field, sizeof field, "contacts.j[%lu]", (unsigned long)c);
+      return adem_error_set_field(err, field, ADEM_RULE_RANGE,
+                                  "a particle cannot be in contact with itself",
+                                  "%s = %lu equals contacts.i[%lu]", field,
+                                  (unsigned long)j, (unsigned long)c);
+    }
+    if (need_F && !is_finite(contacts->F_n[c])) {
+      snprintf(field, sizeof field, "contacts.F_n[%lu]", (unsigned long)c);
+      return adem_error_set_field(err, field, ADEM_RULE_FINITE,
+                                  "contact forces (N) must be finite",
+                                  "%s = %g is not finite", field,
+                                  contacts->F_n[c]);
+    }
   }
   return ADEM_OK;
 }
@@ -272,9 +290,9 @@ adem_status adem_packing_default_slab(size_t n, const double *z,
   if (status)
     return status;
   if (!(r_ref >= 0 && r_ref < INFINITY))
-    return adem_error_set(err, ADEM_EINVAL, "r_ref = %g is out of range: the "
-                          "reference radius (m) must be >= 0 (0: the mean "
-                          "radius) and finite", r_ref);
+    return adem_error_range(err, NULL, "r_ref", r_ref, ADEM_RULE_NONNEGATIVE,
+                            "the reference radius (m) must be >= 0 (0: the mean "
+                            "radius) and finite");
   if (slab == NULL)
     return adem_error_set(err, ADEM_EINVAL, "%s: slab is NULL", func);
   if (n < ADEM_PACKING_SLAB_MIN_PARTICLES)
@@ -338,9 +356,9 @@ adem_status adem_packing_profile(size_t n, const double *z, const double *r,
   if (n_bins == NULL)
     return adem_error_set(err, ADEM_EINVAL, "%s: n_bins is NULL", func);
   if (!(dz >= 0 && dz < INFINITY))
-    return adem_error_set(err, ADEM_EINVAL, "dz = %g is out of range: the bin "
-                          "width (m) must be >= 0 (0: half the mean radius) "
-                          "and finite", dz);
+    return adem_error_range(err, NULL, "dz", dz, ADEM_RULE_NONNEGATIVE,
+                            "the bin width (m) must be >= 0 (0: half the mean "
+                            "radius) and finite");
   if (dz == 0)
     dz = n > 0 ? 0.5 * mean_radius(n, r) : 0;
 
@@ -498,27 +516,35 @@ adem_status adem_packing_force_histogram(size_t n,
   if (status)
     return status;
   if (include_wall != 0 && include_wall != 1)
-    return adem_error_set(err, ADEM_EINVAL, "include_wall = %d is out of "
-                          "range: it must be 0 or 1", include_wall);
+    return adem_error_set_field(err, "include_wall", ADEM_RULE_CHOICE,
+                                "it must be 0 or 1",
+                                "include_wall = %d is out of range", include_wall);
   if (!(F_scale > 0 && F_scale < INFINITY))
-    return adem_error_set(err, ADEM_EINVAL, "F_scale = %g is out of range: the "
-                          "force scale (N) must be > 0 and finite", F_scale);
+    return adem_error_range(err, NULL, "F_scale", F_scale, ADEM_RULE_POSITIVE,
+                            "the force scale (N) must be > 0 and finite");
   if (n_bins == 0)
-    return adem_error_set(err, ADEM_EINVAL, "n_bins = 0 is out of range: the "
-                          "histogram needs at least 1 bin");
+    return adem_error_set_field(err, "n_bins", ADEM_RULE_POSITIVE,
+                                "the histogram needs at least 1 bin",
+                                "n_bins = %lu is out of range",
+                                (unsigned long)n_bins);
   if (edges == NULL || hist == NULL)
     return adem_error_set(err, ADEM_EINVAL, "%s: %s is NULL", func,
                           edges == NULL ? "edges" : "hist");
   for (k = 0; k <= n_bins; k++) {
-    if (!is_finite(edges[k]))
-      return adem_error_set(err, ADEM_EINVAL, "edges[%lu] = %g is not finite: "
-                            "bin edges must be finite", (unsigned long)k,
-                            edges[k]);
-    if (k > 0 && !(edges[k] > edges[k - 1]))
-      return adem_error_set(err, ADEM_EINVAL, "edges[%lu] = %g is out of "
-                            "range: bin edges must increase strictly, and "
-                            "edges[%lu] = %g", (unsigned long)k, edges[k],
-                            (unsigned long)(k - 1), edges[k - 1]);
+    char field[32];
+    if (!is_finite(edges[k])) {
+      snprintf(field, sizeof field, "edges[%lu]", (unsigned long)k);
+      return adem_error_set_field(err, field, ADEM_RULE_FINITE,
+                                  "bin edges must be finite",
+                                  "%s = %g is not finite", field, edges[k]);
+    }
+    if (k > 0 && !(edges[k] > edges[k - 1])) {
+      snprintf(field, sizeof field, "edges[%lu]", (unsigned long)k);
+      return adem_error_range(err, NULL, field, edges[k], ADEM_RULE_RANGE,
+                              "bin edges must increase strictly, and "
+                              "edges[%lu] = %g", (unsigned long)(k - 1),
+                              edges[k - 1]);
+    }
   }
 
   for (k = 0; k < n_bins; k++)

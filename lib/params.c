@@ -8,6 +8,7 @@
  */
 #include <math.h>
 #include <stddef.h>
+#include <stdio.h>
 
 #include <gsl/gsl_poly.h>
 
@@ -128,18 +129,25 @@ adem_status adem_model_validate(const adem_model *model, const char *name,
   if (status)
     return status;
   if (model->break_rule != ADEM_BREAK_DISPLACEMENT &&
-      model->break_rule != ADEM_BREAK_LOAD)
-    return adem_error_set_field(err, ADEM_EINVAL, "break_rule", ADEM_RULE_CHOICE,
-                          "%s.break_rule = %d is not a rule: it must be "
-                          "ADEM_BREAK_DISPLACEMENT (0) or ADEM_BREAK_LOAD (1)",
-                          name, (int)model->break_rule);
+      model->break_rule != ADEM_BREAK_LOAD) {
+    char field[ADEM_ERROR_FIELD_SIZE];
+    snprintf(field, sizeof field, "%s.break_rule", name);
+    return adem_error_set_field(err, field, ADEM_RULE_CHOICE,
+                                "it must be ADEM_BREAK_DISPLACEMENT (0) or "
+                                "ADEM_BREAK_LOAD (1)",
+                                "%s = %d is not a rule", field,
+                                (int)model->break_rule);
+  }
   if (model->rolling_radius != ADEM_ROLLING_R_EFFECTIVE &&
-      model->rolling_radius != ADEM_ROLLING_R_SPHERE)
-    return adem_error_set_field(err, ADEM_EINVAL, "rolling_radius",
-                          ADEM_RULE_CHOICE,
-                          "%s.rolling_radius = %d is not a choice: it must be "
-                          "ADEM_ROLLING_R_EFFECTIVE (0) or ADEM_ROLLING_R_SPHERE (1)",
-                          name, (int)model->rolling_radius);
+      model->rolling_radius != ADEM_ROLLING_R_SPHERE) {
+    char field[ADEM_ERROR_FIELD_SIZE];
+    snprintf(field, sizeof field, "%s.rolling_radius", name);
+    return adem_error_set_field(err, field, ADEM_RULE_CHOICE,
+                                "it must be ADEM_ROLLING_R_EFFECTIVE (0) or "
+                                "ADEM_ROLLING_R_SPHERE (1)",
+                                "%s = %d is not a choice", field,
+                                (int)model->rolling_radius);
+  }
   return ADEM_OK;
 }
 

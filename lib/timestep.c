@@ -11,6 +11,7 @@
  * refused.  Below the world (timestep.h): it needs only the pair laws.
  */
 #include <math.h>
+#include <stdio.h>
 
 #include "adem/integrate.h"
 #include "adem/jkr.h"
@@ -71,12 +72,15 @@ adem_status timestep_check(const adem_world_def *def, double dt, adem_error *err
   if (status)
     return status;
   limit = T / ADEM_INTEGRATE_MIN_STEPS_PER_CONTACT;
-  if (!(dt > 0 && dt <= limit))
-    return adem_error_set(err, ADEM_EINVAL, "dt = %g s cannot resolve a contact: "
-                          "the contact time is T = %g s and dt must be in "
-                          "(0, T/%d] = (0, %g] s (default T/%d = %g s)", dt, T,
-                          ADEM_INTEGRATE_MIN_STEPS_PER_CONTACT, limit,
-                          ADEM_INTEGRATE_STEPS_PER_CONTACT,
-                          T / ADEM_INTEGRATE_STEPS_PER_CONTACT);
+  if (!(dt > 0 && dt <= limit)) {
+    char allowed[ADEM_ERROR_MESSAGE_SIZE];
+    snprintf(allowed, sizeof allowed, "the contact time is T = %g s and dt "
+             "must be in (0, T/%d] = (0, %g] s (default T/%d = %g s)", T,
+             ADEM_INTEGRATE_MIN_STEPS_PER_CONTACT, limit,
+             ADEM_INTEGRATE_STEPS_PER_CONTACT,
+             T / ADEM_INTEGRATE_STEPS_PER_CONTACT);
+    return adem_error_set_field(err, "dt", ADEM_RULE_RANGE, allowed,
+                                "dt = %g s cannot resolve a contact", dt);
+  }
   return adem_error_clear(err);
 }

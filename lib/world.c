@@ -57,72 +57,88 @@ adem_world_def adem_world_def_default(void)
 
 static int finite_positive(double v) { return v > 0 && v < INFINITY; }
 
+/* The one wording of the rule for a thread count, in the definition and
+   in adem_world_set_threads(). */
+static adem_status threads_out_of_range(int threads, adem_error *err)
+{
+  return adem_error_set_field(err, "threads", ADEM_RULE_NONNEGATIVE,
+                              "it must be >= 0 (0: OpenMP's default)",
+                              "threads = %d is out of range", threads);
+}
+
 adem_status world_def_check_fields(const adem_world_def *def, adem_error *err)
 {
   adem_status status;
   if (!finite_positive(def->L_x))
-    return adem_error_set(err, ADEM_EINVAL, "L_x = %g is out of range: the box "
-                          "period (m) must be > 0 and finite", def->L_x);
+    return adem_error_range(err, NULL, "L_x", def->L_x, ADEM_RULE_POSITIVE,
+                            "the box period (m) must be > 0 and finite");
   if (!finite_positive(def->L_y))
-    return adem_error_set(err, ADEM_EINVAL, "L_y = %g is out of range: the box "
-                          "period (m) must be > 0 and finite", def->L_y);
+    return adem_error_range(err, NULL, "L_y", def->L_y, ADEM_RULE_POSITIVE,
+                            "the box period (m) must be > 0 and finite");
   if (def->wall != 0 && def->wall != 1)
-    return adem_error_set(err, ADEM_EINVAL, "wall = %d is out of range: it must "
-                          "be 0 (no substrate) or 1", def->wall);
+    return adem_error_set_field(err, "wall", ADEM_RULE_CHOICE,
+                                "it must be 0 (no substrate) or 1",
+                                "wall = %d is out of range", def->wall);
   if (!isfinite(def->z_wall))
-    return adem_error_set(err, ADEM_EINVAL, "z_wall = %g is out of range: the "
-                          "wall height (m) must be finite", def->z_wall);
+    return adem_error_range(err, NULL, "z_wall", def->z_wall, ADEM_RULE_FINITE,
+                            "the wall height (m) must be finite");
   if (!(def->gravity >= 0 && def->gravity < INFINITY))
-    return adem_error_set(err, ADEM_EINVAL, "gravity = %g is out of range: g "
-                          "(m/s^2) must be >= 0 and finite", def->gravity);
+    return adem_error_range(err, NULL, "gravity", def->gravity,
+                            ADEM_RULE_NONNEGATIVE,
+                            "g (m/s^2) must be >= 0 and finite");
   if (!(def->wall_w < INFINITY))   /* NaN too; any negative value means model.w */
-    return adem_error_set(err, ADEM_EINVAL, "wall_w = %g is out of range: the "
-                          "work of adhesion with the wall (J/m^2) must be >= 0 "
-                          "and finite (or < 0: the spheres' w)", def->wall_w);
+    return adem_error_range(err, NULL, "wall_w", def->wall_w, ADEM_RULE_RANGE,
+                            "the work of adhesion with the wall (J/m^2) must "
+                            "be >= 0 and finite (or < 0: the spheres' w)");
   if ((status = adem_material_validate(&def->material, "material", err)) ||
       (status = adem_material_validate(&def->wall_material, "wall_material", err)) ||
       (status = adem_model_validate(&def->model, "model", err)))
     return status;
   if (!finite_positive(def->r_min))
-    return adem_error_set(err, ADEM_EINVAL, "r_min = %g is out of range: the "
-                          "smallest radius (m) must be > 0 and finite", def->r_min);
+    return adem_error_range(err, NULL, "r_min", def->r_min, ADEM_RULE_POSITIVE,
+                            "the smallest radius (m) must be > 0 and finite");
   if (!(def->r_max >= def->r_min && def->r_max < INFINITY))
-    return adem_error_set(err, ADEM_EINVAL, "r_max = %g is out of range: the "
-                          "largest radius (m) must be >= r_min = %g and finite",
-                          def->r_max, def->r_min);
+    return adem_error_range(err, NULL, "r_max", def->r_max, ADEM_RULE_RANGE,
+                            "the largest radius (m) must be >= r_min = %g and "
+                            "finite", def->r_min);
   if (!finite_positive(def->U0))
-    return adem_error_set(err, ADEM_EINVAL, "U0 = %g is out of range: the impact "
-                          "speed (m/s) must be > 0 and finite", def->U0);
+    return adem_error_range(err, NULL, "U0", def->U0, ADEM_RULE_POSITIVE,
+                            "the impact speed (m/s) must be > 0 and finite");
   if (!(def->skin >= 0 && def->skin < INFINITY))
-    return adem_error_set(err, ADEM_EINVAL, "skin = %g is out of range: the "
-                          "Verlet skin (m) must be >= 0 (0: 0.1 r_max) and finite",
-                          def->skin);
+    return adem_error_range(err, NULL, "skin", def->skin, ADEM_RULE_NONNEGATIVE,
+                            "the Verlet skin (m) must be >= 0 (0: 0.1 r_max) "
+                            "and finite");
   if (def->threads < 0)
-    return adem_error_set(err, ADEM_EINVAL, "threads = %d is out of range: it "
-                          "must be >= 0 (0: OpenMP's default)", def->threads);
+    return threads_out_of_range(def->threads, err);
   if (!(def->dt >= 0 && def->dt < INFINITY))
-    return adem_error_set(err, ADEM_EINVAL, "dt = %g is out of range: the time "
-                          "step (s) must be >= 0 (0: the default rule) and finite",
-                          def->dt);
+    return adem_error_range(err, NULL, "dt", def->dt, ADEM_RULE_NONNEGATIVE,
+                            "the time step (s) must be >= 0 (0: the default "
+                            "rule) and finite");
   if (def->unchecked_dt != 0 && def->unchecked_dt != 1)
-    return adem_error_set(err, ADEM_EINVAL, "unchecked_dt = %d is out of range: "
-                          "it must be 0 or 1", def->unchecked_dt);
+    return adem_error_set_field(err, "unchecked_dt", ADEM_RULE_CHOICE,
+                                "it must be 0 or 1",
+                                "unchecked_dt = %d is out of range",
+                                def->unchecked_dt);
   if (def->sleep != 0 && def->sleep != 1)
-    return adem_error_set(err, ADEM_EINVAL, "sleep = %d is out of range: it must "
-                          "be 0 (every sphere stepped) or 1 (settled spheres "
-                          "sleep)", def->sleep);
+    return adem_error_set_field(err, "sleep", ADEM_RULE_CHOICE,
+                                "it must be 0 (every sphere stepped) or 1 "
+                                "(settled spheres sleep)",
+                                "sleep = %d is out of range", def->sleep);
   if (!finite_positive(def->sleep_speed))
-    return adem_error_set(err, ADEM_EINVAL, "sleep_speed = %g is out of range: "
-                          "the speed threshold (a fraction of U0) must be > 0 "
-                          "and finite", def->sleep_speed);
+    return adem_error_range(err, NULL, "sleep_speed", def->sleep_speed,
+                            ADEM_RULE_POSITIVE,
+                            "the speed threshold (a fraction of U0) must be > 0 "
+                            "and finite");
   if (!finite_positive(def->sleep_force))
-    return adem_error_set(err, ADEM_EINVAL, "sleep_force = %g is out of range: "
-                          "the force threshold (a fraction of F_C) must be > 0 "
-                          "and finite", def->sleep_force);
+    return adem_error_range(err, NULL, "sleep_force", def->sleep_force,
+                            ADEM_RULE_POSITIVE,
+                            "the force threshold (a fraction of F_C) must be > 0 "
+                            "and finite");
   if (!(def->sleep_window >= 1 && def->sleep_window < 1e9))
-    return adem_error_set(err, ADEM_EINVAL, "sleep_window = %g is out of range: "
-                          "the quiet time before sleeping (in contact times T) "
-                          "must be in [1, 1e9]", def->sleep_window);
+    return adem_error_range(err, NULL, "sleep_window", def->sleep_window,
+                            ADEM_RULE_RANGE,
+                            "the quiet time before sleeping (in contact times T) "
+                            "must be in [1, 1e9]");
   return adem_error_clear(err);
 }
 
@@ -158,14 +174,18 @@ adem_status adem_world_def_validate(const adem_world_def *def, adem_error *err)
                                 &def->material, def->model.w, &widest, err)))
       return status;
     least = 2.0 * (2.0 * def->r_max + widest.delta_c + skin);
-    if (!(def->L_x >= least) || !(def->L_y >= least))
-      return adem_error_set(err, ADEM_EINVAL, "%s = %g m is too small: the box "
-                            "period must be at least 2 (2 r_max + delta_C + skin) "
-                            "= %g m (r_max = %g m, delta_C = %g m, skin = %g m), "
-                            "so that a pair has one nearest periodic image",
-                            def->L_x >= least ? "L_y" : "L_x",
-                            def->L_x >= least ? def->L_y : def->L_x, least,
-                            def->r_max, widest.delta_c, skin);
+    if (!(def->L_x >= least) || !(def->L_y >= least)) {
+      int in_x = !(def->L_x >= least);
+      char allowed[ADEM_ERROR_MESSAGE_SIZE];
+      snprintf(allowed, sizeof allowed, "the box period must be at least "
+               "2 (2 r_max + delta_C + skin) = %g m (r_max = %g m, delta_C = "
+               "%g m, skin = %g m), so that a pair has one nearest periodic "
+               "image", least, def->r_max, widest.delta_c, skin);
+      return adem_error_set_field(err, in_x ? "L_x" : "L_y", ADEM_RULE_RANGE,
+                                  allowed, "%s = %g m is too small",
+                                  in_x ? "L_x" : "L_y",
+                                  in_x ? def->L_x : def->L_y);
+    }
   }
   if (def->dt > 0 && !def->unchecked_dt)
     return timestep_check(def, def->dt, err);
@@ -268,8 +288,7 @@ adem_status adem_world_set_threads(adem_world *world, int threads,
                                    adem_error *err)
 {
   if (threads < 0)
-    return adem_error_set(err, ADEM_EINVAL, "threads = %d is out of range: it "
-                          "must be >= 0 (0: OpenMP's default)", threads);
+    return threads_out_of_range(threads, err);
   world->def.threads = threads;
   return adem_error_clear(err);
 }

@@ -10,6 +10,7 @@ unit_suites = [
   'contact',
   'cells',
   'packing',
+  'errors',
 ]
 # These run OpenMP with two threads; sharing two cores with another test
 # makes every barrier wait for a descheduled thread, so they run alone.

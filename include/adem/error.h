@@ -6,7 +6,11 @@
  * they write a sentence naming the offending parameter, its value and the
  * allowed range, e.g.
  *
- *     material.nu = 0.7 is out of range: the Poisson ratio must lie in (-1, 0.5)
+ *     material.nu = 0.7 is out of range: the Poisson ratio must be in (-1, 0.5)
+ *
+ * and, when one parameter broke its rule, the parameter, the rule and the
+ * rule in words again in fields of their own (adem_error below), so that
+ * a caller never has to read the sentence to learn what failed.
  *
  * Passing NULL for the `adem_error *` is always allowed: the status is
  * still returned, the message is simply not written.
@@ -59,7 +63,10 @@ typedef enum adem_rule {
  * for a parameter that broke a rule also its name, the rule, and what the
  * rule allows in words, so that a caller can say it in its own terms
  * ("--nu: '0.7' is out of range: the Poisson ratio must be in (-1, 0.5)")
- * without reading the message.
+ * without reading the message.  The message of such a failure starts with
+ * "<field> = <value>" and ends with ": <allowed>".  A failure that is no
+ * one parameter's rule (a NULL pointer, memory, parameters that contradict
+ * each other, a file) leaves field and allowed "" and rule ADEM_RULE_NONE.
  */
 typedef struct adem_error {
   adem_status status;                     /* same value the function returned */
