@@ -125,6 +125,13 @@ test('blocked', bash,
 
 # The tools' tests, when the tools are built (-Dtools=true, the default).
 if get_option('tools')
+  # The options the tools share (tools/cli.h: -h, -V, -q, -o, --json,
+  # --csv): the same help lines, version line and refusals in every tool.
+  test('adem-options', bash,
+    args : [files('test_adem_options.sh'), adem_table_exe, adem_collide_exe,
+            adem_analyze_exe, adem_sweep_exe, adem_deposit_exe],
+    suite : 'unit', timeout : 60)
+
   # adem-table (tools/adem-table.c): its command line, exit statuses and
   # files; the HDF5 file is read back by read_table_h5.c.
   test('adem-table', bash,

@@ -87,13 +87,11 @@ typedef struct options {
 } options;
 
 enum {
-  OPT_Z_LO = 256, OPT_Z_HI, OPT_Z_LO_RADII, OPT_Z_HI_QUANTILE, OPT_PROFILE_CSV,
-  OPT_BIN, OPT_FORCES, OPT_FORCE_BIN, OPT_JSON
+  OPT_Z_LO = CLI_OPT_OWN, OPT_Z_HI, OPT_Z_LO_RADII, OPT_Z_HI_QUANTILE,
+  OPT_PROFILE_CSV, OPT_BIN, OPT_FORCES, OPT_FORCE_BIN
 };
 
-static const char short_options[] = ":hV";
-
-static const struct option long_options[] = {
+static const struct option own_options[] = {
   {"z-lo",          required_argument, NULL, OPT_Z_LO},
   {"z-hi",          required_argument, NULL, OPT_Z_HI},
   {"z-lo-radii",    required_argument, NULL, OPT_Z_LO_RADII},
@@ -102,14 +100,23 @@ static const struct option long_options[] = {
   {"bin",           required_argument, NULL, OPT_BIN},
   {"forces",        no_argument,       NULL, OPT_FORCES},
   {"force-bin",     required_argument, NULL, OPT_FORCE_BIN},
-  {"json",          no_argument,       NULL, OPT_JSON},
-  {"help",          no_argument,       NULL, 'h'},
-  {"version",       no_argument,       NULL, 'V'},
   {NULL, 0, NULL, 0}
 };
 
-static const cli_option_table option_table = {
-  short_options, long_options, CLI_MESSAGES_SENTENCE
+/* The shared options adem-analyze takes besides -h and -V (cli.h), with
+   what they mean here. */
+static const cli_shared_option shared_options[] = {
+  {CLI_OPT_JSON, NULL, "print the results as JSON (numbers exact: the\n"
+   "shortest decimal that reads back as the double)"},
+  {0, NULL, NULL}
+};
+
+static void print_help(void);
+
+static cli_option_table option_table = {
+  .own = own_options, .shared = shared_options,
+  .messages = CLI_MESSAGES_SENTENCE, .print_help = print_help,
+  .help_column = 25
 };
 
 static void print_help(void)
@@ -140,11 +147,12 @@ static void print_help(void)
 "                         F_n/F_C, F_C = (3/2) pi w R with R = r_p/2 (S5);\n"
 "                         F_n < 0 is a neck in tension\n"
 "      --force-bin W      its bin width in units of F_C, > 0 (default: 1, 2\n"
-"                         or 5 times a power of ten, for %d bins or fewer)\n"
-"      --json             print the results as JSON (numbers exact: the\n"
-"                         shortest decimal that reads back as the double)\n"
-"  -h, --help             print this help and exit\n"
-"  -V, --version          print the version and exit\n"
+"                         or 5 times a power of ten, for %d bins or fewer)\n",
+    FORCE_BINS_TARGET);
+  cli_print_option_help(&option_table, CLI_OPT_JSON);
+  cli_print_option_help(&option_table, CLI_OPT_HELP);
+  cli_print_option_help(&option_table, CLI_OPT_VERSION);
+  printf(
 "\n"
 "Exit status:\n"
 "  0  success\n"
@@ -158,8 +166,7 @@ static void print_help(void)
 "  adem-analyze run.h5                       phi, Z, P(Z) in the default slab\n"
 "  adem-analyze --z-lo 6e-6 --z-hi 12e-6 run.h5\n"
 "  adem-analyze --z-lo-radii 2 --z-hi-quantile 0.8 --json run.h5\n"
-"  adem-analyze --profile-csv phi.csv --bin 2.5e-7 --forces run.h5\n",
-    FORCE_BINS_TARGET);
+"  adem-analyze --profile-csv phi.csv --bin 2.5e-7 --forces run.h5\n");
 }
 
 /* Parses the command line; returns 0, CLI_EXIT_USAGE, or -1 for --help
@@ -208,14 +215,10 @@ static int parse_options(int argc, char **argv, options *o)
                         &o->force_bin);
       force_bin_text = optarg;
       break;
-    case OPT_JSON:
+    case CLI_OPT_JSON:
       o->json = 1;
       break;
-    case 'h':
-      print_help();
-      return -1;
-    case 'V':
-      cli_print_version();
+    case CLI_OPTION_DONE:   /* --help or --version, printed */
       return -1;
     default:   /* CLI_BAD_OPTION: cli_next_option() has said why */
       return CLI_EXIT_USAGE;

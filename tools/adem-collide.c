@@ -67,16 +67,13 @@
 #include "collide.h"
 
 enum {
-  OPT_WALL = 256, OPT_SPEED, OPT_SPEED_VC, OPT_SPEEDS, OPT_SPEEDS_VC,
+  OPT_WALL = CLI_OPT_OWN, OPT_SPEED, OPT_SPEED_VC, OPT_SPEEDS, OPT_SPEEDS_VC,
   OPT_SPACING, OPT_ANGLE, OPT_RADIUS, OPT_RADIUS2, OPT_E, OPT_NU, OPT_RHO,
   OPT_W, OPT_MU_F, OPT_THETA_CRIT, OPT_ALPHA_N, OPT_E_N, OPT_BREAK_RULE,
-  OPT_DT, OPT_DT_PER_T, OPT_GRAVITY, OPT_TIME_LIMIT, OPT_CSV, OPT_PLOT,
-  OPT_HISTORY
+  OPT_DT, OPT_DT_PER_T, OPT_GRAVITY, OPT_TIME_LIMIT, OPT_PLOT, OPT_HISTORY
 };
 
-static const char short_options[] = ":qhV";
-
-static const struct option long_options[] = {
+static const struct option own_options[] = {
   {"wall",        no_argument,       NULL, OPT_WALL},
   {"speed",       required_argument, NULL, OPT_SPEED},
   {"speed-vc",    required_argument, NULL, OPT_SPEED_VC},
@@ -99,18 +96,39 @@ static const struct option long_options[] = {
   {"dt-per-T",    required_argument, NULL, OPT_DT_PER_T},
   {"gravity",     required_argument, NULL, OPT_GRAVITY},
   {"time-limit",  required_argument, NULL, OPT_TIME_LIMIT},
-  {"csv",         required_argument, NULL, OPT_CSV},
   {"plot",        required_argument, NULL, OPT_PLOT},
   {"history",     required_argument, NULL, OPT_HISTORY},
-  {"quiet",       no_argument,       NULL, 'q'},
-  {"help",        no_argument,       NULL, 'h'},
-  {"version",     no_argument,       NULL, 'V'},
   {NULL, 0, NULL, 0}
 };
 
-static const cli_option_table option_table = {
-  short_options, long_options, CLI_MESSAGES_SENTENCE
+/* The shared options adem-collide takes besides -h and -V (cli.h), with
+   what they mean here. */
+static const cli_shared_option shared_options[] = {
+  {CLI_OPT_CSV, NULL,
+   "one CSV row per speed, header line\n"
+   "v_in_m_s, v_n_in_m_s, v_t_in_m_s, v_over_vc,\n"
+   "vn_over_vc, outcome (stuck|rebound), e_n,\n"
+   "e_n_jkr_undamped, e_t, contact_time_s, delta_max_m,\n"
+   "delta_max_over_delta_c, F_max_N, F_max_over_F_c,\n"
+   "the energy fractions f_kin_trans ... f_balance_error,\n"
+   "T_s, dt_s, steps, t_end_s; 'nan' where undefined"},
+  {CLI_OPT_QUIET, NULL, NULL},
+  {0, NULL, NULL}
 };
+
+static void print_help(void);
+
+static cli_option_table option_table = {
+  .own = own_options, .shared = shared_options,
+  .messages = CLI_MESSAGES_SENTENCE, .print_help = print_help,
+  .help_column = 23
+};
+
+/* The name of option c in messages: "--speed", "--csv". */
+static const char *opt_name(int c)
+{
+  return cli_option_name(option_table.long_options, c);
+}
 
 static void print_help(void)
 {
@@ -184,24 +202,19 @@ static void print_help(void)
     1.0 / ADEM_INTEGRATE_MIN_STEPS_PER_CONTACT, COLLIDE_MAX_TIME_LIMIT,
     COLLIDE_DEFAULT_TIME_LIMIT);
   printf(
-"Output (a table on standard output, '#' lines for everything but rows):\n"
-"      --csv FILE       one CSV row per speed, header line\n"
-"                       v_in_m_s, v_n_in_m_s, v_t_in_m_s, v_over_vc,\n"
-"                       vn_over_vc, outcome (stuck|rebound), e_n,\n"
-"                       e_n_jkr_undamped, e_t, contact_time_s, delta_max_m,\n"
-"                       delta_max_over_delta_c, F_max_N, F_max_over_F_c,\n"
-"                       the energy fractions f_kin_trans ... f_balance_error,\n"
-"                       T_s, dt_s, steps, t_end_s; 'nan' where undefined\n"
+"Output (a table on standard output, '#' lines for everything but rows):\n");
+  cli_print_option_help(&option_table, CLI_OPT_CSV);
+  printf(
 "      --plot FILE      draw a PNG with gnuplot (must be on PATH): for a range,\n"
 "                       e_n (and e_t) against the speed with the undamped\n"
 "                       theory; for one speed, the force-overlap loop F_n/F_C\n"
 "                       against delta/delta_C over the JKR curve\n"
 "      --history FILE   one speed only: CSV of every step, columns\n"
-"                       " HISTORY_COLUMNS "\n"
-"  -q, --quiet          print nothing but errors\n"
-"  -h, --help           print this help and exit\n"
-"  -V, --version        print the version and exit\n"
-"\n");
+"                       " HISTORY_COLUMNS "\n");
+  cli_print_option_help(&option_table, CLI_OPT_QUIET);
+  cli_print_option_help(&option_table, CLI_OPT_HELP);
+  cli_print_option_help(&option_table, CLI_OPT_VERSION);
+  putchar('\n');
   printf(
 "What is reported, per speed:\n"
 "  outcome    rebound: the first contact broke and the surfaces separated by\n"
@@ -368,7 +381,7 @@ static int parse_options(int argc, char **argv, collide_options *o)
   o->time_limit = COLLIDE_DEFAULT_TIME_LIMIT;
 
   while (status == 0 && (c = cli_next_option(argc, argv, &option_table)) != -1) {
-    const char *name = cli_option_name(long_options, c);
+    const char *name = opt_name(c);
     switch (c) {
     case OPT_WALL:
       o->wall = 1;
@@ -490,7 +503,7 @@ static int parse_options(int argc, char **argv, collide_options *o)
                                "the time limit must be in [1, 1e6] contact "
                                "times T", &o->time_limit);
       break;
-    case OPT_CSV:
+    case CLI_OPT_CSV:
       status = cli_parse_file_name(name, optarg, &o->csv);
       break;
     case OPT_PLOT:
@@ -499,15 +512,10 @@ static int parse_options(int argc, char **argv, collide_options *o)
     case OPT_HISTORY:
       status = cli_parse_file_name(name, optarg, &o->history);
       break;
-    case 'q':
+    case CLI_OPT_QUIET:
       o->quiet = 1;
       break;
-    case 'h':
-      print_help();
-      o->done = 1;
-      return 0;
-    case 'V':
-      cli_print_version();
+    case CLI_OPTION_DONE:   /* --help or --version, printed */
       o->done = 1;
       return 0;
     default:   /* CLI_BAD_OPTION: cli_next_option() has said why */
@@ -554,12 +562,13 @@ static int parse_options(int argc, char **argv, collide_options *o)
     return CLI_EXIT_USAGE;
   }
   {
-    const int opts[3] = {OPT_CSV, OPT_PLOT, OPT_HISTORY};
+    const int opts[3] = {CLI_OPT_CSV, OPT_PLOT, OPT_HISTORY};
     const char *files[3];
     files[0] = o->csv;
     files[1] = o->plot;
     files[2] = o->history;
-    if ((status = cli_check_distinct_files(long_options, opts, files, 3)) != 0)
+    if ((status = cli_check_distinct_files(option_table.long_options, opts,
+                                           files, 3)) != 0)
       return status;
   }
   if (!o->r2_given)
@@ -591,10 +600,10 @@ int main(int argc, char **argv)
     return status;
 
   /* Before any work: can every output be created, is gnuplot there? */
-  if ((o.csv && (status = cli_check_writable(cli_option_name(long_options, OPT_CSV), o.csv)))
+  if ((o.csv && (status = cli_check_writable(opt_name(CLI_OPT_CSV), o.csv)))
       || (o.plot
-          && (status = cli_check_writable(cli_option_name(long_options, OPT_PLOT), o.plot)))
-      || (o.history && (status = cli_check_writable(cli_option_name(long_options, OPT_HISTORY),
+          && (status = cli_check_writable(opt_name(OPT_PLOT), o.plot)))
+      || (o.history && (status = cli_check_writable(opt_name(OPT_HISTORY),
                                                     o.history)))) {
     free(plans);
     return status;
@@ -602,7 +611,7 @@ int main(int argc, char **argv)
   if (o.plot && !cli_find_program("gnuplot", gnuplot, sizeof gnuplot)) {
     cli_error("%s: gnuplot is not on PATH, so '%s' cannot be drawn; install "
               "it (Debian: apt-get install gnuplot-nox) or drop --plot",
-              cli_option_name(long_options, OPT_PLOT), o.plot);
+              opt_name(OPT_PLOT), o.plot);
     free(plans);
     return CLI_EXIT_FAILURE;
   }
@@ -615,7 +624,7 @@ int main(int argc, char **argv)
   }
   hist.fp = NULL;
   if (o.history
-      && (status = cli_atomic_open(&hist, cli_option_name(long_options, OPT_HISTORY),
+      && (status = cli_atomic_open(&hist, opt_name(OPT_HISTORY),
                                    o.history)) != 0)
     goto done;
   if (hist.fp != NULL)
@@ -646,11 +655,11 @@ int main(int argc, char **argv)
   }
   if (hist.fp != NULL && (status = cli_atomic_commit(&hist)) != 0)
     goto done;
-  if (o.csv && (status = collide_write_csv(o.csv, cli_option_name(long_options, OPT_CSV), &th, res,
+  if (o.csv && (status = collide_write_csv(o.csv, opt_name(CLI_OPT_CSV), &th, res,
                                        n)) != 0)
     goto done;
   if (o.plot
-      && (status = collide_write_plot(o.plot, cli_option_name(long_options, OPT_PLOT),
+      && (status = collide_write_plot(o.plot, opt_name(OPT_PLOT),
                                         gnuplot, &o, &th, res, n, &lp)) != 0)
     goto done;
   if (report) {

@@ -118,6 +118,32 @@ static void on_signal(int sig)
   interrupted = sig;
 }
 
+/* The command line: adem-sweep's own options and the shared ones (cli.h). */
+enum { OPT_DEPOSIT = CLI_OPT_OWN, OPT_LIST };
+
+static const struct option own_options[] = {
+  { "jobs", required_argument, NULL, 'j' },
+  { "deposit", required_argument, NULL, OPT_DEPOSIT },
+  { "list", no_argument, NULL, OPT_LIST },
+  { NULL, 0, NULL, 0 }
+};
+
+static const cli_shared_option shared_options[] = {
+  { CLI_OPT_OUTPUT, "DIR", "where everything goes (default: FILE without its\n"
+                           "extension, plus .results)" },
+  { CLI_OPT_QUIET, NULL, "no progress (a line on a terminal, else a line per\n"
+                         "finished case) and no closing line" },
+  { 0, NULL, NULL }
+};
+
+static void print_help(void);
+
+static cli_option_table option_table = {
+  .own = own_options, .shared = shared_options,
+  .messages = CLI_MESSAGES_SENTENCE, .print_help = print_help,
+  .help_column = 22
+};
+
 static void print_help(void)
 {
   printf(
@@ -151,18 +177,17 @@ static void print_help(void)
     "case gets checkpoint_seconds = %g unless the file sets it.\n"
     "\n", SWEEP_CHECKPOINT_SECONDS);
   /* (two strings: C99 promises only 4095 characters in one) */
+  printf("Options:\n");
+  cli_print_option_help(&option_table, CLI_OPT_OUTPUT);
   printf(
-    "Options:\n"
-    "  -o, --output DIR    where everything goes (default: FILE without its\n"
-    "                      extension, plus .results)\n"
     "  -j, --jobs N        run N cases at a time (default: every core)\n"
     "      --deposit PATH  the adem-deposit to run (default: $ADEM_DEPOSIT, or\n"
     "                      the adem-deposit beside adem-sweep)\n"
-    "      --list          print the cases and exit, running and writing nothing\n"
-    "  -q, --quiet         no progress (a line on a terminal, else a line per\n"
-    "                      finished case) and no closing line\n"
-    "  -h, --help          this help\n"
-    "  -V, --version       the version\n"
+    "      --list          print the cases and exit, running and writing nothing\n");
+  cli_print_option_help(&option_table, CLI_OPT_QUIET);
+  cli_print_option_help(&option_table, CLI_OPT_HELP);
+  cli_print_option_help(&option_table, CLI_OPT_VERSION);
+  printf(
     "\n"
     "Outputs, in DIR:\n"
     "  cases/ID/           one directory per case (ID = 0000, 0001, ...): run.cfg\n"
@@ -1631,8 +1656,6 @@ static int set_up_out(sweep_run *r)
 /* Options                                                          */
 /* ---------------------------------------------------------------- */
 
-enum { OPT_DEPOSIT = 256, OPT_LIST };
-
 /* OUT's default: FILE without its extension, plus ".results". */
 static int default_out(const char *file, char *out, size_t size)
 {
@@ -1721,27 +1744,13 @@ static int find_deposit(options *o)
 
 static int parse_options(int argc, char **argv, options *o)
 {
-  static const char short_options[] = ":o:j:qhV";
-  static const struct option long_options[] = {
-    { "output", required_argument, NULL, 'o' },
-    { "jobs", required_argument, NULL, 'j' },
-    { "deposit", required_argument, NULL, OPT_DEPOSIT },
-    { "list", no_argument, NULL, OPT_LIST },
-    { "quiet", no_argument, NULL, 'q' },
-    { "help", no_argument, NULL, 'h' },
-    { "version", no_argument, NULL, 'V' },
-    { NULL, 0, NULL, 0 }
-  };
   const char *out = NULL;
   long cores = sysconf(_SC_NPROCESSORS_ONLN);
   int c, status;
   o->jobs = cores > 0 ? (size_t)cores : 1;
-  const cli_option_table option_table = {
-    short_options, long_options, CLI_MESSAGES_SENTENCE
-  };
   while ((c = cli_next_option(argc, argv, &option_table)) != -1) {
     switch (c) {
-    case 'o': out = optarg; break;
+    case CLI_OPT_OUTPUT: out = optarg; break;
     case 'j':
       if ((status = cli_parse_size("-j/--jobs", optarg, &o->jobs)) != 0)
         return status;
@@ -1756,9 +1765,8 @@ static int parse_options(int argc, char **argv, options *o)
       o->deposit_from = "--deposit";
       break;
     case OPT_LIST: o->list = 1; break;
-    case 'q': o->quiet = 1; break;
-    case 'h': print_help(); o->stop = 1; return 0;
-    case 'V': cli_print_version(); o->stop = 1; return 0;
+    case CLI_OPT_QUIET: o->quiet = 1; break;
+    case CLI_OPTION_DONE: o->stop = 1; return 0;   /* --help, --version */
     default:   /* CLI_BAD_OPTION: cli_next_option() has said why */
       return CLI_EXIT_USAGE;
     }

@@ -88,18 +88,14 @@ typedef struct options {
 } options;
 
 enum {
-  OPT_D_MAX = 256, OPT_CSV, OPT_CURVE, OPT_CURVE_CSV, OPT_RADIUS,
+  OPT_D_MAX = CLI_OPT_OWN, OPT_CURVE, OPT_CURVE_CSV, OPT_RADIUS,
   OPT_RADIUS2, OPT_WALL, OPT_E, OPT_NU, OPT_RHO, OPT_W, OPT_POINTS,
   OPT_DELTA_MAX, OPT_DELTA_MAX_M
 };
 
-static const char short_options[] = ":n:o:qhV";
-
-static const struct option long_options[] = {
+static const struct option own_options[] = {
   {"knots",       required_argument, NULL, 'n'},
   {"d-max",       required_argument, NULL, OPT_D_MAX},
-  {"output",      required_argument, NULL, 'o'},
-  {"csv",         required_argument, NULL, OPT_CSV},
   {"curve",       no_argument,       NULL, OPT_CURVE},
   {"curve-csv",   required_argument, NULL, OPT_CURVE_CSV},
   {"radius",      required_argument, NULL, OPT_RADIUS},
@@ -112,16 +108,36 @@ static const struct option long_options[] = {
   {"points",      required_argument, NULL, OPT_POINTS},
   {"delta-max",   required_argument, NULL, OPT_DELTA_MAX},
   {"delta-max-m", required_argument, NULL, OPT_DELTA_MAX_M},
-  {"quiet",       no_argument,       NULL, 'q'},
-  {"help",        no_argument,       NULL, 'h'},
-  {"version",     no_argument,       NULL, 'V'},
   {NULL, 0, NULL, 0}
 };
 
-static const cli_option_table option_table = {
-  short_options, long_options, CLI_MESSAGES_SENTENCE
+/* The shared options adem-table takes besides -h and -V (cli.h), with
+   what they mean here. */
+static const cli_shared_option shared_options[] = {
+  {CLI_OPT_OUTPUT, NULL,
+   "write the table as HDF5: datasets delta_over_delta_c,\n"
+   "F_over_F_c, a_over_a0 (n doubles each) and attributes\n"
+   "giving the formula, interpolation, range, measured\n"
+   "errors and adem version"},
+  {CLI_OPT_CSV, NULL, "write the table as CSV, header line\n" TABLE_COLUMNS},
+  {CLI_OPT_QUIET, NULL, "print nothing but errors (a --curve on standard\n"
+   "output is still printed)"},
+  {0, NULL, NULL}
 };
 
+static void print_help(void);
+
+static cli_option_table option_table = {
+  .own = own_options, .shared = shared_options,
+  .messages = CLI_MESSAGES_SENTENCE, .print_help = print_help,
+  .help_column = 23
+};
+
+/* The name of option c in messages: "-o/--output", "--csv". */
+static const char *opt_name(int c)
+{
+  return cli_option_name(option_table.long_options, c);
+}
 static void print_help(void)
 {
   adem_material mat = adem_material_default();
@@ -144,14 +160,11 @@ static void print_help(void)
 "The table (dimensionless):\n"
 "  -n, --knots N        number of knots, 16 to 10000000 (default %d)\n"
 "      --d-max D        upper end in delta/delta_C, 0 < D <= 1e6 (default %g);\n"
-"                       the table starts at -1, where a contact breaks\n"
-"  -o, --output FILE    write the table as HDF5: datasets delta_over_delta_c,\n"
-"                       F_over_F_c, a_over_a0 (n doubles each) and attributes\n"
-"                       giving the formula, interpolation, range, measured\n"
-"                       errors and adem version\n"
-"      --csv FILE       write the table as CSV, header line\n"
-"                       " TABLE_COLUMNS "\n"
-"\n", ADEM_JKR_TABLE_DEFAULT_N, ADEM_JKR_TABLE_DEFAULT_D_MAX);
+"                       the table starts at -1, where a contact breaks\n",
+    ADEM_JKR_TABLE_DEFAULT_N, ADEM_JKR_TABLE_DEFAULT_D_MAX);
+  cli_print_option_help(&option_table, CLI_OPT_OUTPUT);
+  cli_print_option_help(&option_table, CLI_OPT_CSV);
+  putchar('\n');
   printf(
 "The dimensional curve of one pair: F_ne in N against delta in m, on the\n"
 "stable branch from delta = -delta_C upward:\n"
@@ -182,12 +195,11 @@ static void print_help(void)
 "  then holds in tension down to delta = -delta_C, where it breaks.\n"
 "\n", CURVE_DEFAULT_RADIUS, mat.E, mat.nu, mat.rho, model.w,
     CURVE_MAX_POINTS, CURVE_DEFAULT_POINTS, CURVE_DEFAULT_DELTA_MAX);
+  printf("Other:\n");
+  cli_print_option_help(&option_table, CLI_OPT_QUIET);
+  cli_print_option_help(&option_table, CLI_OPT_HELP);
+  cli_print_option_help(&option_table, CLI_OPT_VERSION);
   printf(
-"Other:\n"
-"  -q, --quiet          print nothing but errors (a --curve on standard\n"
-"                       output is still printed)\n"
-"  -h, --help           print this help and exit\n"
-"  -V, --version        print the version and exit\n"
 "\n"
 "Output files are written atomically: to a hidden temporary in the same\n"
 "directory, renamed into place only when complete.  An existing file of the\n"
@@ -225,7 +237,7 @@ static int parse_options(int argc, char **argv, options *o)
   o->delta_max = CURVE_DEFAULT_DELTA_MAX;
 
   while (status == 0 && (c = cli_next_option(argc, argv, &option_table)) != -1) {
-    const char *name = cli_option_name(long_options, c);
+    const char *name = opt_name(c);
     switch (c) {
     case 'n':
       status = cli_parse_size_in(name, optarg, 16, 10000000, "the number of "
@@ -238,10 +250,10 @@ static int parse_options(int argc, char **argv, options *o)
                                &o->d_max);
       o->table_opt = name;
       break;
-    case 'o':
+    case CLI_OPT_OUTPUT:
       status = cli_parse_file_name(name, optarg, &o->output);
       break;
-    case OPT_CSV:
+    case CLI_OPT_CSV:
       status = cli_parse_file_name(name, optarg, &o->csv);
       break;
     case OPT_CURVE:
@@ -309,15 +321,10 @@ static int parse_options(int argc, char **argv, options *o)
       o->delta_max_m_given = 1;
       o->curve_opt = name;
       break;
-    case 'q':
+    case CLI_OPT_QUIET:
       o->quiet = 1;
       break;
-    case 'h':
-      print_help();
-      o->done = 1;
-      return 0;
-    case 'V':
-      cli_print_version();
+    case CLI_OPTION_DONE:   /* --help or --version, printed */
       o->done = 1;
       return 0;
     default:   /* CLI_BAD_OPTION: cli_next_option() has said why */
@@ -355,12 +362,13 @@ static int parse_options(int argc, char **argv, options *o)
     return CLI_EXIT_USAGE;
   }
   {
-    const int opts[3] = {'o', OPT_CSV, OPT_CURVE_CSV};
+    const int opts[3] = {CLI_OPT_OUTPUT, CLI_OPT_CSV, OPT_CURVE_CSV};
     const char *files[3];
     files[0] = o->output;
     files[1] = o->csv;
     files[2] = o->curve_csv;
-    if ((status = cli_check_distinct_files(long_options, opts, files, 3)) != 0)
+    if ((status = cli_check_distinct_files(option_table.long_options, opts,
+                                           files, 3)) != 0)
       return status;
   }
   if (!o->r2_given)
@@ -537,7 +545,7 @@ static int write_hdf5(const char *path, const adem_jkr_table *table)
              || h5out_attr_text(file, "adem_version", adem_version())
              || h5out_attr_text(file, "creator", "adem-table");
   /* Reports any failure, HDF5's or the disk's. */
-  return h5out_commit(file, failed, cli_option_name(long_options, 'o'), path);
+  return h5out_commit(file, failed, opt_name(CLI_OPT_OUTPUT), path);
 }
 
 static int write_csv(const char *path, const adem_jkr_table *table)
@@ -546,7 +554,7 @@ static int write_csv(const char *path, const adem_jkr_table *table)
   const double *d, *F_hat, *x;
   cli_atomic out;
   size_t k;
-  int status = cli_atomic_open(&out, cli_option_name(long_options, OPT_CSV), path);
+  int status = cli_atomic_open(&out, opt_name(CLI_OPT_CSV), path);
   if (status)
     return status;
   adem_jkr_table_knots(table, &d, &F_hat, &x);
@@ -590,7 +598,7 @@ static int curve_upper_end(const options *o, const adem_pair *pair,
       snprintf(rule, sizeof rule, "the upper end (m) must lie in (-delta_C, "
                "1e6 delta_C] = (%.6g, %.6g] for this pair", -pair->delta_c,
                CURVE_MAX_D * pair->delta_c);
-      return cli_range_error(cli_option_name(long_options, OPT_DELTA_MAX_M),
+      return cli_range_error(opt_name(OPT_DELTA_MAX_M),
                              o->delta_max_m_text, rule);
     }
     *d_top = d;
@@ -681,7 +689,7 @@ static int write_curve(const options *o, const adem_pair *pair, double d_top,
     print_curve_rows(stdout, o, pair, d_top, 0);
     return 0;
   }
-  if ((status = cli_atomic_open(&out, cli_option_name(long_options, OPT_CURVE_CSV),
+  if ((status = cli_atomic_open(&out, opt_name(OPT_CURVE_CSV),
                                 o->curve_csv)) != 0)
     return status;
   print_curve_rows(out.fp, o, pair, d_top, 1);
@@ -723,10 +731,10 @@ int main(int argc, char **argv)
       return status;
   }
   /* Before any work: can every output be created? */
-  if ((o.output && (status = cli_check_writable(cli_option_name(long_options, 'o'), o.output)))
-      || (o.csv && (status = cli_check_writable(cli_option_name(long_options, OPT_CSV), o.csv)))
+  if ((o.output && (status = cli_check_writable(opt_name(CLI_OPT_OUTPUT), o.output)))
+      || (o.csv && (status = cli_check_writable(opt_name(CLI_OPT_CSV), o.csv)))
       || (o.curve_csv
-          && (status = cli_check_writable(cli_option_name(long_options, OPT_CURVE_CSV),
+          && (status = cli_check_writable(opt_name(OPT_CURVE_CSV),
                                            o.curve_csv))))
     return status;
 

@@ -273,9 +273,112 @@ void cli_report_bad_option(int argc, char **argv, int missing_argument,
   }
 }
 
-int cli_next_option(int argc, char **argv, const cli_option_table *table)
+/* ------------------------------------------------------------------ */
+/* The option table                                                    */
+/* ------------------------------------------------------------------ */
+
+/* A shared option: its getopt declaration and its --help line. */
+typedef struct shared_option {
+  const char *name;
+  int code;
+  int has_arg;
+  const char *arg;    /* NULL for an option without an argument */
+  const char *help;
+} shared_option;
+
+/* The options several tools take, each declared once (cli.h).  A tool may
+   give its own help text for one, saying what it means there. */
+static const shared_option shared_options[] = {
+  {"help",    CLI_OPT_HELP,    no_argument,       NULL,   "print this help and exit"},
+  {"version", CLI_OPT_VERSION, no_argument,       NULL,   "print the version and exit"},
+  {"quiet",   CLI_OPT_QUIET,   no_argument,       NULL,   "print nothing but errors"},
+  {"output",  CLI_OPT_OUTPUT,  required_argument, "FILE", "write the result to FILE"},
+  {"json",    CLI_OPT_JSON,    no_argument,       NULL,
+   "print the results as JSON on standard output"},
+  {"csv",     CLI_OPT_CSV,     required_argument, "FILE", "write the results as CSV"},
+};
+#define N_SHARED (sizeof shared_options / sizeof shared_options[0])
+
+static const shared_option *find_shared(int code)
+{
+  size_t k;
+  for (k = 0; k < N_SHARED; k++)
+    if (shared_options[k].code == code)
+      return &shared_options[k];
+  return NULL;
+}
+
+/* A mistake in a tool's declaration of its options: a bug of the tool,
+   not of its user, found on its first run with any command line. */
+static void table_bug(const char *what, const char *name)
+{
+  fprintf(stderr, "%s: bug in the option table: %s '%s'\n", program, what,
+          name);
+  abort();
+}
+
+/* Appends one option to the table being built. */
+static void add_option(cli_option_table *t, size_t *n, size_t *s,
+                       const char *name, int has_arg, int val)
+{
+  size_t k;
+  if (*n >= CLI_MAX_OPTIONS)
+    table_bug("more than CLI_MAX_OPTIONS options, at", name);
+  for (k = 0; k < *n; k++)
+    if (strcmp(t->long_options[k].name, name) == 0 ||
+        t->long_options[k].val == val)
+      table_bug("two options of one name or code:", name);
+  t->long_options[*n].name = name;
+  t->long_options[*n].has_arg = has_arg;
+  t->long_options[*n].flag = NULL;
+  t->long_options[*n].val = val;
+  (*n)++;
+  if (val < 256) {
+    t->short_options[(*s)++] = (char)val;
+    if (has_arg == required_argument)
+      t->short_options[(*s)++] = ':';
+    else if (has_arg != no_argument)
+      table_bug("an optional argument (not used by adem) for", name);
+  }
+}
+
+/* The getopt tables of t: its own options, the shared ones it names, -h
+   and -V. */
+static void build_table(cli_option_table *t)
+{
+  static const int always[] = { CLI_OPT_HELP, CLI_OPT_VERSION };
+  const struct option *o;
+  const cli_shared_option *u;
+  size_t n = 0, s = 0, k;
+  if (t->print_help == NULL)
+    table_bug("no print_help for", "--help");
+  t->short_options[s++] = ':';   /* a missing argument is ':', not '?' */
+  for (o = t->own; o != NULL && o->name != NULL; o++) {
+    if (find_shared(o->val) != NULL || (o->val >= 256 && o->val < CLI_OPT_OWN))
+      table_bug("an own option with a shared option's code:", o->name);
+    add_option(t, &n, &s, o->name, o->has_arg, o->val);
+  }
+  for (k = 0; k < sizeof always / sizeof always[0]; k++) {
+    const shared_option *d = find_shared(always[k]);
+    add_option(t, &n, &s, d->name, d->has_arg, d->code);
+  }
+  for (u = t->shared; u != NULL && u->code != 0; u++) {
+    const shared_option *d = find_shared(u->code);
+    if (d == NULL)
+      table_bug("an unknown shared option code near", n > 0 ?
+                t->long_options[n - 1].name : "the start");
+    add_option(t, &n, &s, d->name, d->has_arg, d->code);
+  }
+  memset(&t->long_options[n], 0, sizeof t->long_options[n]);
+  t->short_options[s] = '\0';
+  t->built = 1;
+}
+
+int cli_next_option(int argc, char **argv, cli_option_table *table)
 {
   int c;
+  if (!table->built)
+    build_table(table);
   opterr = 0;  /* every message is ours */
   c = getopt_long(argc, argv, table->short_options, table->long_options, NULL);
   if (c == ':' || c == '?') {
@@ -283,7 +386,52 @@ int cli_next_option(int argc, char **argv, const cli_option_table *table)
                           table->messages);
     return CLI_BAD_OPTION;
   }
+  if (c == CLI_OPT_HELP) {
+    table->print_help();
+    return CLI_OPTION_DONE;
+  }
+  if (c == CLI_OPT_VERSION) {
+    cli_print_version();
+    return CLI_OPTION_DONE;
+  }
   return c;
+}
+
+void cli_print_option_help(const cli_option_table *table, int code)
+{
+  const shared_option *d = find_shared(code);
+  const cli_shared_option *u;
+  const char *arg, *help, *p;
+  int width;
+  if (d == NULL)
+    table_bug("--help of an unknown shared option code", "?");
+  arg = d->arg;
+  help = d->help;
+  for (u = table->shared; u != NULL && u->code != 0; u++)
+    if (u->code == code) {
+      if (u->arg != NULL)
+        arg = u->arg;
+      if (u->help != NULL)
+        help = u->help;
+    }
+  /* "  -o, --output FILE" or "      --json" */
+  if (code < 256)
+    width = printf("  -%c, --%s", code, d->name);
+  else
+    width = printf("      --%s", d->name);
+  if (arg != NULL)
+    width += printf(" %s", arg);
+  if (width + 2 > table->help_column) {   /* no room: the text goes below */
+    putchar('\n');
+    width = 0;
+  }
+  printf("%*s", table->help_column - width, "");
+  for (p = help; *p != '\0'; p++) {
+    putchar(*p);
+    if (*p == '\n')
+      printf("%*s", table->help_column, "");
+  }
+  putchar('\n');
 }
 
 void cli_print_version(void)

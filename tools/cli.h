@@ -1,7 +1,7 @@
 /*
- * cli.h -- small helpers shared by the adem command-line tools (adem-table,
- * and later adem-collide, adem-deposit).  Tool-internal: nothing here is
- * library API and nothing is installed.
+ * cli.h -- small helpers shared by the adem command-line tools
+ * (adem-table, adem-collide, adem-deposit, adem-analyze, adem-sweep).
+ * Tool-internal: nothing here is library API and nothing is installed.
  *
  * Every adem tool behaves the same way, and these helpers are how:
  *
@@ -14,6 +14,9 @@
  *         adem-table: --radius: '-3' is out of range: the radius (m) must
  *         be > 0 and finite
  *
+ *   - The options several tools take (-h, -V, -q, -o, --json, --csv) are
+ *     declared once, here and in cli.c, with one meaning in every tool;
+ *     -h and -V are handled here too (cli_option_table below).
  *   - Numbers are parsed strictly: the whole argument must be a number,
  *     finite and representable.  "1e-6m", "", " 3", "nan", "inf" and
  *     "1e999" are all refused, never read as something else.
@@ -35,6 +38,7 @@
 #ifndef ADEM_TOOLS_CLI_H
 #define ADEM_TOOLS_CLI_H
 
+#include <getopt.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -131,7 +135,37 @@ int cli_library_range_error(const char *opt, const char *text,
 /* The option table                                                    */
 /* ------------------------------------------------------------------ */
 
-struct option;
+/*
+ * The options that several tools take with one meaning are declared once,
+ * in cli.c's table of shared options, and named here by their codes (the
+ * values cli_next_option() returns for them):
+ *
+ *   code             option              meaning
+ *   CLI_OPT_HELP     -h, --help          print the tool's help and exit 0
+ *   CLI_OPT_VERSION  -V, --version       print "<tool> (adem) <version>"
+ *                                        and exit 0
+ *   CLI_OPT_QUIET    -q, --quiet         print nothing but errors (the tool
+ *                                        says what it leaves out)
+ *   CLI_OPT_OUTPUT   -o, --output FILE   where the tool's result goes
+ *   CLI_OPT_JSON     --json              the results as JSON on stdout
+ *   CLI_OPT_CSV      --csv FILE          the tool's table as a CSV file
+ *
+ * Every tool takes -h and -V, and cli_next_option() does what they ask;
+ * a tool names the other shared options it takes, with its own help text
+ * for each if the shared one does not say enough.  A short option is its
+ * letter; a long-only option has a code from 256 up, above any character,
+ * so that messages can tell it from a short one.  A tool's own long-only
+ * options take codes from CLI_OPT_OWN up.
+ */
+enum {
+  CLI_OPT_HELP = 'h',
+  CLI_OPT_VERSION = 'V',
+  CLI_OPT_QUIET = 'q',
+  CLI_OPT_OUTPUT = 'o',
+  CLI_OPT_JSON = 256,
+  CLI_OPT_CSV,
+  CLI_OPT_OWN = 320    /* the first code of a tool's own long-only options */
+};
 
 /*
  * How a tool words a message about an option it could not accept (see
@@ -145,28 +179,72 @@ typedef enum cli_messages {
   CLI_MESSAGES_OPTION_FIRST
 } cli_messages;
 
+/* A shared option as one tool takes it. */
+typedef struct cli_shared_option {
+  int code;           /* CLI_OPT_QUIET, ...; 0 ends a list */
+  const char *arg;    /* its argument's name in --help ("DIR"), or NULL for
+                         the shared one ("FILE") */
+  const char *help;   /* what --help says of it, lines separated by '\n',
+                         or NULL for the shared text */
+} cli_shared_option;
+
+/* Room in a table: options in all (own, shared, -h and -V). */
+#define CLI_MAX_OPTIONS 64
+
 /*
- * A tool's options, as getopt_long() takes them.  short_options starts
- * with ':' (so that a missing argument is told from an unknown option);
- * long_options ends with a zero entry.
+ * A tool's options.  The tool fills in the first five fields (designated
+ * initializers leave the rest zero); the first cli_next_option() builds
+ * short_options and long_options from them, for getopt_long(): the own
+ * options, the shared ones named, -h and -V.  Building checks the
+ * declaration and stops the program (abort()) on a mistake in it: two
+ * options of one name or code, an own option with a shared option's code,
+ * an unknown shared code, more than CLI_MAX_OPTIONS options.
  */
 typedef struct cli_option_table {
-  const char *short_options;
-  const struct option *long_options;
+  const struct option *own;          /* the tool's own options, as getopt_long()
+                                        takes them, ended by a zero entry */
+  const cli_shared_option *shared;   /* the shared options it takes besides
+                                        -h and -V, ended by a zero entry;
+                                        NULL for none */
   cli_messages messages;
+  void (*print_help)(void);          /* prints the tool's --help on stdout */
+  int help_column;                   /* where the help text starts in the
+                                        --help lines of options */
+  int built;
+  char short_options[3 * CLI_MAX_OPTIONS + 2];  /* starts with ':' */
+  struct option long_options[CLI_MAX_OPTIONS + 1];
 } cli_option_table;
 
 /* cli_next_option()'s answer for an option it could not accept. */
 #define CLI_BAD_OPTION (-2)
+/* cli_next_option()'s answer after -h or -V, which it has handled. */
+#define CLI_OPTION_DONE (-3)
 
 /*
  * The next option of argv, from getopt_long() with its own messages off:
- * its val (optarg holds its argument), -1 when the options end (optind is
- * the first operand), or CLI_BAD_OPTION after printing what was wrong
- * (cli_report_bad_option() in the table's wording); the tool then exits
- * with CLI_EXIT_USAGE.
+ *
+ *   - its code (optarg holds its argument);
+ *   - -1 when the options end (optind is the first operand);
+ *   - CLI_OPTION_DONE after -h/--help (table->print_help() printed the
+ *     help) or -V/--version (cli_print_version()): the tool stops there
+ *     and exits with CLI_EXIT_OK;
+ *   - CLI_BAD_OPTION after printing what was wrong (cli_report_bad_option()
+ *     in the table's wording): the tool exits with CLI_EXIT_USAGE.
+ *
+ * Options are taken in the order given, so "--help --frob" prints the help
+ * and "--frob --help" is refused.
  */
-int cli_next_option(int argc, char **argv, const cli_option_table *table);
+int cli_next_option(int argc, char **argv, cli_option_table *table);
+
+/*
+ * Prints the --help line(s) of the shared option `code` on stdout, as the
+ * table takes it: "  -q, --quiet" or "      --json", the argument's name,
+ * then the tool's help text for it (the shared one if the tool gives none;
+ * always for -h and -V) from column table->help_column, its further lines
+ * indented to that column.  A tool's print_help() calls it where the
+ * option belongs in its help.
+ */
+void cli_print_option_help(const cli_option_table *table, int code);
 
 /* Prints "<tool> (adem) <version>" on stdout, for --version. */
 void cli_print_version(void);
@@ -196,12 +274,11 @@ void cli_report_bad_option(int argc, char **argv, int missing_argument,
 
 /*
  * The name of the option whose val is c in options (ended by a zero
- * entry), for messages: "--radius", or "-n/--knots" for one with a short
- * form; "?" if there is none.  The text stays valid until the program
- * ends (at most CLI_MAX_OPTIONS options are named; later ones get their
- * long name alone, without the short form).
+ * entry; a built table's long_options), for messages: "--radius", or
+ * "-n/--knots" for one with a short form; "?" if there is none.  The text
+ * stays valid until the program ends (at most CLI_MAX_OPTIONS options are
+ * named; later ones get their long name alone, without the short form).
  */
-#define CLI_MAX_OPTIONS 64
 const char *cli_option_name(const struct option *options, int c);
 
 /*

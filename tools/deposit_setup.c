@@ -19,9 +19,34 @@
 #include "h5in.h"
 #include "h5out.h"
 
-/* Long options without a short form get values above any character, so
-   that optopt tells a short option from a long one in messages. */
-enum { OPT_PRINT_CONFIG = 256, OPT_HELP_CONFIG, OPT_JSON, OPT_RESUME };
+/* The command line: adem-deposit's own options and the shared ones
+   (cli.h).  Long options without a short form get codes above any
+   character, so that optopt tells a short option from a long one in
+   messages. */
+enum { OPT_PRINT_CONFIG = CLI_OPT_OWN, OPT_HELP_CONFIG, OPT_RESUME };
+
+static const struct option own_options[] = {
+  { "config", required_argument, NULL, 'c' },
+  { "resume", required_argument, NULL, OPT_RESUME },
+  { "print-config", no_argument, NULL, OPT_PRINT_CONFIG },
+  { "help-config", no_argument, NULL, OPT_HELP_CONFIG },
+  { NULL, 0, NULL, 0 }
+};
+
+static const cli_shared_option shared_options[] = {
+  { CLI_OPT_OUTPUT, NULL, "the HDF5 result (same as output=FILE)" },
+  { CLI_OPT_JSON, NULL, "print the summary as JSON on stdout" },
+  { CLI_OPT_QUIET, NULL, "no progress line (it is shown only on a terminal)" },
+  { 0, NULL, NULL }
+};
+
+static void print_help(void);
+
+static cli_option_table option_table = {
+  .own = own_options, .shared = shared_options,
+  .messages = CLI_MESSAGES_OPTION_FIRST, .print_help = print_help,
+  .help_column = 22
+};
 
 static void print_help(void)
 {
@@ -44,15 +69,17 @@ static void print_help(void)
     "      --resume CKPT   continue the run saved in the checkpoint CKPT; only\n"
     "                      output, threads, checkpoint* and snapshot_every may\n"
     "                      be changed (key=value); the result is the same, bit\n"
-    "                      for bit, as that of the run never interrupted\n"
-    "  -o, --output FILE   the HDF5 result (same as output=FILE)\n"
+    "                      for bit, as that of the run never interrupted\n");
+  cli_print_option_help(&option_table, CLI_OPT_OUTPUT);
+  printf(
     "      --print-config  print the resolved configuration (every key) in\n"
     "                      the file format and exit without running\n"
-    "      --help-config   list every key with unit, default and meaning\n"
-    "      --json          print the summary as JSON on stdout\n"
-    "  -q, --quiet         no progress line (it is shown only on a terminal)\n"
-    "  -h, --help          this help\n"
-    "  -V, --version       the version\n"
+    "      --help-config   list every key with unit, default and meaning\n");
+  cli_print_option_help(&option_table, CLI_OPT_JSON);
+  cli_print_option_help(&option_table, CLI_OPT_QUIET);
+  cli_print_option_help(&option_table, CLI_OPT_HELP);
+  cli_print_option_help(&option_table, CLI_OPT_VERSION);
+  printf(
     "\n"
     "Examples:\n"
     "  adem-deposit                                # Table S2, L = 20 r_p\n"
@@ -539,36 +566,19 @@ static int same_run(const run_config *saved, const run_config *now)
 int deposit_parse_options(int argc, char **argv, run_config *cfg,
                           deposit_options *o, checkpoint *ckpt)
 {
-  static const char short_options[] = ":c:o:qhV";
-  static const struct option long_options[] = {
-    { "config", required_argument, NULL, 'c' },
-    { "output", required_argument, NULL, 'o' },
-    { "resume", required_argument, NULL, OPT_RESUME },
-    { "print-config", no_argument, NULL, OPT_PRINT_CONFIG },
-    { "help-config", no_argument, NULL, OPT_HELP_CONFIG },
-    { "json", no_argument, NULL, OPT_JSON },
-    { "quiet", no_argument, NULL, 'q' },
-    { "help", no_argument, NULL, 'h' },
-    { "version", no_argument, NULL, 'V' },
-    { NULL, 0, NULL, 0 }
-  };
   const char *config_file = NULL, *output = NULL;
   run_config saved;
   int c, status, i;
-  const cli_option_table option_table = {
-    short_options, long_options, CLI_MESSAGES_OPTION_FIRST
-  };
   while ((c = cli_next_option(argc, argv, &option_table)) != -1) {
     switch (c) {
     case 'c': config_file = optarg; break;
-    case 'o': output = optarg; break;
+    case CLI_OPT_OUTPUT: output = optarg; break;
     case OPT_RESUME: o->resume = optarg; break;
     case OPT_PRINT_CONFIG: o->print_config = 1; break;
     case OPT_HELP_CONFIG: config_print_help(stdout); o->done = 1; return 0;
-    case OPT_JSON: o->json = 1; break;
-    case 'q': o->quiet = 1; break;
-    case 'h': print_help(); o->done = 1; return 0;
-    case 'V': cli_print_version(); o->done = 1; return 0;
+    case CLI_OPT_JSON: o->json = 1; break;
+    case CLI_OPT_QUIET: o->quiet = 1; break;
+    case CLI_OPTION_DONE: o->done = 1; return 0;   /* --help, --version */
     default:   /* CLI_BAD_OPTION: cli_next_option() has said why */
       return CLI_EXIT_USAGE;
     }
