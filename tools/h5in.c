@@ -2,11 +2,34 @@
  * h5in.c -- checked readers for HDF5 files that may be hostile (h5in.h).
  *
  * The order of every reader is: check the path to the object, open it,
- * check its type class and shape, allocate, read.  Each step that can
- * fail writes f->error and unwinds what it opened.  HDF5 clears its error
- * stack at the start of every API call, H5?close() included, so the
- * detail of a failed call is taken (h5out_error_detail()) right after it,
- * before anything is closed.
+ * check its type class and shape, close it, allocate, read.  Each step
+ * that can fail writes f->error and unwinds what it opened.  HDF5 clears
+ * its error stack at the start of every API call, H5?close() included, so
+ * the detail of a failed call is taken (h5out_error_detail()) right after
+ * it, before anything is closed.
+ *
+ * The checks are made with HDF5's low-level calls on the open object;
+ * the values are then read by name with the high-level H5LT functions
+ * (H5LTread_dataset*, H5LTget_attribute*), which do the opening, the
+ * read into a native type and the closing in one call (lt_begin(),
+ * below, keeps the detail of a failure inside one).  What stays
+ * low-level, and why:
+ *
+ *   - finding an object (open_object()): H5LTfind_dataset looks only at
+ *     the direct members of one group and H5LTpath_valid says only
+ *     whether a path resolves, not which group on it is missing or is
+ *     not a group, which the messages name; H5Lexists asks about one
+ *     link, where H5LTfind_attribute walks every attribute of the object;
+ *   - the shape of a dataset or attribute: H5LTget_dataset_ndims,
+ *     H5LTget_dataset_info and H5LTget_attribute_info give rank 0 both
+ *     for a single value (scalar dataspace) and for no value at all
+ *     (null dataspace), which a reader must tell apart (an attribute
+ *     with a null dataspace "reads" successfully and leaves the buffer
+ *     as it was), and they do not give an integer type's sign;
+ *   - a variable-length string: H5LTget_attribute_string reads with the
+ *     file's type, which for a variable-length string stores a pointer
+ *     in the buffer, not the text;
+ *   - listing a group (H5Aiterate2, H5Literate): H5LT has no listing.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -20,6 +43,8 @@
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <hdf5_hl.h>
 
 #include "cli.h"
 #include "h5in.h"
@@ -57,6 +82,63 @@ static void fail_hdf5(h5in_file *f, const char *what, const char *object)
   char detail[256];
   h5out_error_detail(detail, sizeof detail);
   fail(f, "%s %s: HDF5 failed: %s", what, object, detail);
+}
+
+/*
+ * Calls through H5LT.  An H5LT function opens the object it is given by
+ * name, makes its calls on it and closes it again, also after a call has
+ * failed; and since every HDF5 call, a close included, clears the error
+ * stack, the detail of the call that failed inside it (for a damaged
+ * dataset "data error detected by Fletcher32 checksum") is gone by the
+ * time it returns.  HDF5 hands the stack to its automatic error handler
+ * at the moment a public call fails, before anything else can clear it:
+ * so for the length of an H5LT call the handler is keep_detail(), which
+ * prints nothing and keeps the innermost message of the first failure,
+ * and the tool's own handler (none, h5in.h) is put back after it.
+ *
+ *     lt_call c;
+ *     lt_begin(&c);
+ *     failed = H5LTread_dataset_double(f->id, name, buf) < 0;
+ *     lt_end(&c);
+ *     if (failed)
+ *       fail_lt(f, &c, "reading dataset", name);
+ */
+typedef struct lt_call {
+  H5E_auto2_t handler;          /* the tool's automatic error handler */
+  void *handler_data;
+  char detail[256];             /* HDF5's detail of the first failure, "" if none */
+} lt_call;
+
+static herr_t keep_detail(hid_t stack, void *data)
+{
+  lt_call *c = data;
+  (void)stack;   /* the thread's current stack, which h5out_error_detail() reads */
+  if (c->detail[0] == '\0')
+    h5out_error_detail(c->detail, sizeof c->detail);
+  return 0;
+}
+
+static void lt_begin(lt_call *c)
+{
+  c->detail[0] = '\0';
+  if (H5Eget_auto2(H5E_DEFAULT, &c->handler, &c->handler_data) < 0) {
+    c->handler = NULL;
+    c->handler_data = NULL;
+  }
+  H5Eset_auto2(H5E_DEFAULT, keep_detail, c);
+}
+
+static void lt_end(lt_call *c)
+{
+  H5Eset_auto2(H5E_DEFAULT, c->handler, c->handler_data);
+}
+
+/* fail_hdf5() for an H5LT call that failed, with the detail kept. */
+static void fail_lt(h5in_file *f, const lt_call *c, const char *what,
+                    const char *object)
+{
+  fail(f, "%s %s: HDF5 failed: %s", what, object,
+       c->detail[0] ? c->detail : "no detail from HDF5");
 }
 
 /* Plural nouns for what a dataset or attribute holds. */
@@ -269,12 +351,13 @@ int h5in_exists(h5in_file *f, const char *object)
 /* ------------------------------------------------------------------ */
 
 /*
- * Opens attribute `name` of `object` and checks that it holds one value
- * of class `want`.  Returns the attribute (H5Aclose) and its file type in
- * *type (H5Tclose), or -1 with the message written.
+ * Checks that attribute `name` of `object` exists and holds one value of
+ * class `want`.  Returns 0 with the attribute's file type in *type
+ * (H5Tclose), the attribute itself closed again, or -1 with the message
+ * written.
  */
-static hid_t open_attr(h5in_file *f, const char *object, const char *name,
-                       H5T_class_t want, hid_t *type)
+static int check_attr(h5in_file *f, const char *object, const char *name,
+                      H5T_class_t want, hid_t *type)
 {
   hid_t obj = open_object(f, object, "object", H5I_BADID, NULL), a = -1, space;
   htri_t exists;
@@ -309,6 +392,7 @@ static hid_t open_attr(h5in_file *f, const char *object, const char *name,
     H5Aclose(a);
     return -1;
   }
+  /* A null dataspace counts 0 values, a scalar one 1. */
   count = H5Sget_simple_extent_npoints(space);
   H5Sclose(space);
   if ((*type = H5Aget_type(a)) < 0) {
@@ -316,67 +400,82 @@ static hid_t open_attr(h5in_file *f, const char *object, const char *name,
     H5Aclose(a);
     return -1;
   }
+  H5Aclose(a);
   got = H5Tget_class(*type);
   if (got != want) {
     fail(f, "%s holds %s; expected %s", what, class_name(got), class_name(want));
   } else if (count != 1) {
     fail(f, "%s holds %lld values; expected one", what, (long long)count);
   } else {
-    return a;
+    return 0;
   }
   H5Tclose(*type);
   *type = -1;
-  H5Aclose(a);
   return -1;
+}
+
+/* A variable-length string attribute (checked) as malloc'ed text. */
+static char *read_vl_text(h5in_file *f, const char *object, const char *name,
+                          hid_t type, const char *what)
+{
+  hid_t a, mem = -1;
+  char *vl = NULL, *buf = NULL;
+  if ((a = H5Aopen_by_name(f->id, object, name, H5P_DEFAULT, H5P_DEFAULT)) < 0 ||
+      (mem = H5Tcopy(H5T_C_S1)) < 0 || H5Tset_size(mem, H5T_VARIABLE) < 0 ||
+      H5Tset_cset(mem, H5Tget_cset(type)) < 0 || H5Aread(a, mem, &vl) < 0) {
+    fail_hdf5(f, "reading", what);
+  } else {
+    buf = malloc((vl ? strlen(vl) : 0) + 1);
+    if (buf == NULL)
+      fail(f, "out of memory reading %s", what);
+    else
+      strcpy(buf, vl ? vl : "");
+    H5free_memory(vl);
+  }
+  if (mem >= 0)
+    H5Tclose(mem);
+  if (a >= 0)
+    H5Aclose(a);
+  return buf;
 }
 
 int h5in_attr_text(h5in_file *f, const char *object, const char *name,
                    char **text)
 {
-  hid_t type, a = open_attr(f, object, name, H5T_STRING, &type), mem = -1;
+  hid_t type;
   char what[PATH_SIZE + 64], *buf = NULL;
   int failed = 1;
 
-  if (a < 0)
+  if (check_attr(f, object, name, H5T_STRING, &type) != 0)
     return -1;
   snprintf(what, sizeof what, "attribute '%s' of %s", name, object);
   if (H5Tis_variable_str(type) > 0) {
-    char *vl = NULL;
-    if ((mem = H5Tcopy(H5T_C_S1)) < 0 || H5Tset_size(mem, H5T_VARIABLE) < 0 ||
-        H5Tset_cset(mem, H5Tget_cset(type)) < 0 || H5Aread(a, mem, &vl) < 0) {
-      fail_hdf5(f, "reading", what);
-    } else {
-      buf = malloc((vl ? strlen(vl) : 0) + 1);
-      if (buf == NULL)
-        fail(f, "out of memory reading %s", what);
-      else {
-        strcpy(buf, vl ? vl : "");
-        failed = 0;
-      }
-      H5free_memory(vl);
-    }
+    failed = (buf = read_vl_text(f, object, name, type, what)) == NULL;
   } else {
-    /* A fixed-length string, read as it is stored (no conversion) and
-       terminated here: it may be NUL-padded, space-padded or full. */
+    /* A fixed-length string, read as it is stored (H5LT reads with the
+       file's type: no conversion) and terminated here: it may be
+       NUL-padded, space-padded or full. */
     size_t size = H5Tget_size(type);
+    lt_call c;
     if (size == 0) {
       fail_hdf5(f, "reading the size of", what);
     } else if ((buf = malloc(size + 1)) == NULL) {
       fail(f, "out of memory reading %s (%lu bytes)", what, (unsigned long)size);
-    } else if (H5Aread(a, type, buf) < 0) {
-      fail_hdf5(f, "reading", what);
     } else {
-      buf[size] = '\0';
-      if (H5Tget_strpad(type) == H5T_STR_SPACEPAD)
-        while (size > 0 && buf[size - 1] == ' ')
-          buf[--size] = '\0';
-      failed = 0;
+      lt_begin(&c);
+      failed = H5LTget_attribute_string(f->id, object, name, buf) < 0;
+      lt_end(&c);
+      if (failed) {
+        fail_lt(f, &c, "reading", what);
+      } else {
+        buf[size] = '\0';
+        if (H5Tget_strpad(type) == H5T_STR_SPACEPAD)
+          while (size > 0 && buf[size - 1] == ' ')
+            buf[--size] = '\0';
+      }
     }
   }
-  if (mem >= 0)
-    H5Tclose(mem);
   H5Tclose(type);
-  H5Aclose(a);
   if (failed) {
     free(buf);
     return -1;
@@ -388,54 +487,62 @@ int h5in_attr_text(h5in_file *f, const char *object, const char *name,
 int h5in_attr_double(h5in_file *f, const char *object, const char *name,
                      double *value)
 {
-  hid_t type, a = open_attr(f, object, name, H5T_FLOAT, &type);
+  hid_t type;
   double v;
+  lt_call c;
   int failed;
-  if (a < 0)
+  if (check_attr(f, object, name, H5T_FLOAT, &type) != 0)
     return -1;
-  failed = H5Aread(a, H5T_NATIVE_DOUBLE, &v) < 0;
+  H5Tclose(type);
+  lt_begin(&c);
+  failed = H5LTget_attribute_double(f->id, object, name, &v) < 0;
+  lt_end(&c);
   if (failed) {
     char what[PATH_SIZE + 64];
     snprintf(what, sizeof what, "attribute '%s' of %s", name, object);
-    fail_hdf5(f, "reading", what);
-  }
-  H5Tclose(type);
-  H5Aclose(a);
-  if (failed)
+    fail_lt(f, &c, "reading", what);
     return -1;
+  }
   *value = v;
   return 0;
 }
 
-/* ------------------------------------------------------------------ */
-/* Datasets                                                            */
 int h5in_attr_u64(h5in_file *f, const char *object, const char *name,
                   unsigned long long *value)
 {
-  hid_t type, a = open_attr(f, object, name, H5T_INTEGER, &type);
+  hid_t type;
   char what[PATH_SIZE + 64];
   int failed = 0;
   size_t size;
   H5T_sign_t sign;
-  if (a < 0)
+  lt_call c;
+  if (check_attr(f, object, name, H5T_INTEGER, &type) != 0)
     return -1;
   snprintf(what, sizeof what, "attribute '%s' of %s", name, object);
   size = H5Tget_size(type);
   sign = H5Tget_sign(type);
+  H5Tclose(type);
   if (size == 0 || size > 8 || sign == H5T_SGN_ERROR) {
     fail(f, "%s holds an integer of %lu bytes; expected at most 64 bits", what,
          (unsigned long)size);
-    failed = 1;
-  } else if (sign == H5T_SGN_NONE) {
-    if (H5Aread(a, H5T_NATIVE_ULLONG, value) < 0) {
-      fail_hdf5(f, "reading", what);
-      failed = 1;
-    }
+    return -1;
+  }
+  if (sign == H5T_SGN_NONE) {
+    unsigned long long v;
+    lt_begin(&c);
+    failed = H5LTget_attribute(f->id, object, name, H5T_NATIVE_ULLONG, &v) < 0;
+    lt_end(&c);
+    if (failed)
+      fail_lt(f, &c, "reading", what);
+    else
+      *value = v;
   } else {
     long long v;
-    if (H5Aread(a, H5T_NATIVE_LLONG, &v) < 0) {
-      fail_hdf5(f, "reading", what);
-      failed = 1;
+    lt_begin(&c);
+    failed = H5LTget_attribute_long_long(f->id, object, name, &v) < 0;
+    lt_end(&c);
+    if (failed) {
+      fail_lt(f, &c, "reading", what);
     } else if (v < 0) {
       fail(f, "%s = %lld is negative; expected a value >= 0", what, v);
       failed = 1;
@@ -443,8 +550,6 @@ int h5in_attr_u64(h5in_file *f, const char *object, const char *name,
       *value = (unsigned long long)v;
     }
   }
-  H5Tclose(type);
-  H5Aclose(a);
   return failed ? -1 : 0;
 }
 
@@ -607,16 +712,18 @@ void h5in_members_free(h5in_member *members, size_t count)
 }
 
 /* ------------------------------------------------------------------ */
+/* Datasets                                                            */
+/* ------------------------------------------------------------------ */
 
 /*
- * Opens dataset `name` and checks its class, rank (1 if cols = 1, else 2
- * with cols columns) and, if expect_rows is given, its number of rows.
- * Returns the dataset (H5Dclose) with its file type in *type (H5Tclose)
- * and rows in *rows, or -1 with the message written.
+ * Checks dataset `name`: its class, rank (1 if cols = 1, else 2 with cols
+ * columns) and, if expect_rows is given, its number of rows.  Returns 0
+ * with its file type in *type (H5Tclose) and rows in *rows, the dataset
+ * itself closed again, or -1 with the message written.
  */
-static hid_t open_dataset(h5in_file *f, const char *name, H5T_class_t want,
-                          size_t cols, const size_t *expect_rows, hid_t *type,
-                          size_t *rows)
+static int check_dataset(h5in_file *f, const char *name, H5T_class_t want,
+                         size_t cols, const size_t *expect_rows, hid_t *type,
+                         size_t *rows)
 {
   hid_t set = open_object(f, name, "dataset", H5I_DATASET, NULL), space;
   hsize_t dims[H5S_MAX_RANK];
@@ -682,7 +789,8 @@ static hid_t open_dataset(h5in_file *f, const char *name, H5T_class_t want,
     goto refuse;
   }
   *rows = (size_t)dims[0];
-  return set;
+  H5Dclose(set);
+  return 0;
 
 refuse:
   H5Tclose(*type);
@@ -694,32 +802,34 @@ refuse:
 int h5in_doubles(h5in_file *f, const char *name, size_t cols,
                  const size_t *expect_rows, size_t *rows, double **data)
 {
-  hid_t type, set;
+  hid_t type;
   size_t n;
   double *buf;
+  lt_call c;
+  int failed = 0;
   if (cols == 0) {
     fail(f, "dataset %s: asked for 0 columns", name);
     return -1;
   }
-  set = open_dataset(f, name, H5T_FLOAT, cols, expect_rows, &type, &n);
-  if (set < 0)
+  if (check_dataset(f, name, H5T_FLOAT, cols, expect_rows, &type, &n) != 0)
     return -1;
   H5Tclose(type);
   buf = malloc((n * cols + 1) * sizeof *buf);
   if (buf == NULL) {
     fail(f, "out of memory reading dataset %s (%lu values)", name,
          (unsigned long)(n * cols));
-    H5Dclose(set);
     return -1;
   }
-  if (n > 0 &&
-      H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) < 0) {
-    fail_hdf5(f, "reading dataset", name);
-    H5Dclose(set);
+  if (n > 0) {
+    lt_begin(&c);
+    failed = H5LTread_dataset_double(f->id, name, buf) < 0;
+    lt_end(&c);
+  }
+  if (failed) {
+    fail_lt(f, &c, "reading dataset", name);
     free(buf);
     return -1;
   }
-  H5Dclose(set);
   *rows = n;
   *data = buf;
   return 0;
@@ -728,13 +838,14 @@ int h5in_doubles(h5in_file *f, const char *name, size_t cols,
 int h5in_u64s(h5in_file *f, const char *name, const size_t *expect_rows,
               size_t *rows, unsigned long long **data)
 {
-  hid_t type, set = open_dataset(f, name, H5T_INTEGER, 1, expect_rows, &type, rows);
+  hid_t type;
   size_t n, k, size;
   H5T_sign_t sign;
   unsigned long long *buf;
+  lt_call c;
   int failed = 0;
 
-  if (set < 0)
+  if (check_dataset(f, name, H5T_INTEGER, 1, expect_rows, &type, rows) != 0)
     return -1;
   n = *rows;
   size = H5Tget_size(type);
@@ -743,7 +854,6 @@ int h5in_u64s(h5in_file *f, const char *name, const size_t *expect_rows,
   if (size == 0 || size > 8 || sign == H5T_SGN_ERROR) {
     fail(f, "dataset %s holds integers of %lu bytes; expected at most 64 bits",
          name, (unsigned long)size);
-    H5Dclose(set);
     return -1;
   }
   /* long long and unsigned long long have the same size (C99 6.2.5), so
@@ -753,20 +863,21 @@ int h5in_u64s(h5in_file *f, const char *name, const size_t *expect_rows,
   if (buf == NULL) {
     fail(f, "out of memory reading dataset %s (%lu values)", name,
          (unsigned long)n);
-    H5Dclose(set);
     return -1;
   }
   if (n > 0 && sign == H5T_SGN_NONE) {
-    if (H5Dread(set, H5T_NATIVE_ULLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) < 0) {
-      fail_hdf5(f, "reading dataset", name);
-      failed = 1;
-    }
+    lt_begin(&c);
+    failed = H5LTread_dataset(f->id, name, H5T_NATIVE_ULLONG, buf) < 0;
+    lt_end(&c);
+    if (failed)
+      fail_lt(f, &c, "reading dataset", name);
   } else if (n > 0) {
     long long *s = (long long *)(void *)buf;
-    if (H5Dread(set, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, s) < 0) {
-      fail_hdf5(f, "reading dataset", name);
-      failed = 1;
-    }
+    lt_begin(&c);
+    failed = H5LTread_dataset(f->id, name, H5T_NATIVE_LLONG, s) < 0;
+    lt_end(&c);
+    if (failed)
+      fail_lt(f, &c, "reading dataset", name);
     for (k = 0; !failed && k < n; k++) {
       long long v = s[k];
       if (v < 0) {
@@ -778,7 +889,6 @@ int h5in_u64s(h5in_file *f, const char *name, const size_t *expect_rows,
       }
     }
   }
-  H5Dclose(set);
   if (failed) {
     free(buf);
     return -1;

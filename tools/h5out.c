@@ -1,11 +1,19 @@
 /*
  * h5out.c -- HDF5 files built in memory and written atomically (h5out.h).
+ *
+ * Text attributes are written with HDF5's high-level H5LT.  Numbers and
+ * datasets are not: H5LTset_attribute_double and its kind store the
+ * native type, where the files store explicit little-endian types
+ * (H5T_IEEE_F64LE, H5T_STD_U64LE) so that they read the same on any
+ * machine; and H5LTmake_dataset makes contiguous datasets, where every
+ * dataset here is chunked with a Fletcher-32 checksum.
  */
 #define _POSIX_C_SOURCE 200809L
 
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
+
+#include <hdf5_hl.h>
 
 #include "cli.h"
 #include "h5out.h"
@@ -42,17 +50,11 @@ static int attr(hid_t loc, const char *name, hid_t file_type, hid_t mem_type,
   return failed ? -1 : 0;
 }
 
+/* A scalar, NUL-terminated fixed-length string of strlen(text) + 1 bytes:
+   what H5LTset_attribute_string() makes. */
 int h5out_attr_text(hid_t loc, const char *name, const char *text)
 {
-  hid_t type = H5Tcopy(H5T_C_S1);
-  int failed;
-  if (type < 0)
-    return -1;
-  failed = H5Tset_size(type, strlen(text) + 1) < 0 ||
-           H5Tset_strpad(type, H5T_STR_NULLTERM) < 0 ||
-           attr(loc, name, type, type, text) < 0;
-  failed |= H5Tclose(type) < 0;
-  return failed ? -1 : 0;
+  return H5LTset_attribute_string(loc, ".", name, text) < 0 ? -1 : 0;
 }
 
 int h5out_attr_double(hid_t loc, const char *name, double value)

@@ -27,6 +27,10 @@ hid_t h5out_create(void);
 /* A group (closed again by the caller with H5Gclose); negative on failure. */
 hid_t h5out_group(hid_t loc, const char *name);
 
+/* Scalar attributes of loc (a file, group or dataset).  Text is stored as
+   a NUL-terminated string of fixed length (an attribute of that name that
+   is already there is replaced); numbers as little-endian IEEE doubles and
+   unsigned and signed 64-bit integers. */
 int h5out_attr_text(hid_t loc, const char *name, const char *text);
 int h5out_attr_double(hid_t loc, const char *name, double value);
 int h5out_attr_u64(hid_t loc, const char *name, unsigned long long value);
