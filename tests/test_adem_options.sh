@@ -85,15 +85,18 @@ while read -r tool wording needs_arg shared; do
   run --help
   expect "$name --help" 0
   cp "$work/out" "$work/help"
-  if head -n 1 "$work/help" | grep -q "^Usage: $name "; then
+  if [[ "$(head -n 1 "$work/help")" == "Usage: $name "* ]]; then
     pass "$name --help: starts with 'Usage: $name'"
   else
     fail "$name --help: starts '$(head -n 1 "$work/help")'"
   fi
   [ -s "$work/err" ] && fail "$name --help: stderr not empty" || pass "$name --help: stderr empty"
   # The lines of -h and -V are the shared ones (cli.c), whatever the column.
+  # (Not through a pipe: grep -q leaves at the first match, and pipefail
+  # would count tr's SIGPIPE as a failure.)
+  tr -s ' ' < "$work/help" > "$work/squeezed"
   for line in "-h, --help print this help and exit" "-V, --version print the version and exit"; do
-    if tr -s ' ' < "$work/help" | grep -qxF -- " $line"; then
+    if grep -qxF -- " $line" "$work/squeezed"; then
       pass "$name --help: has '$line'"
     else
       fail "$name --help: lacks '$line'"
@@ -162,5 +165,5 @@ sweep    sentence  -j       -q -o
 deposit  first     -c       -q -o --json
 EOF
 
-only_files "no tool wrote anything" "$work" err help out
+only_files "no tool wrote anything" "$work" err help out squeezed
 finish
