@@ -1,6 +1,7 @@
 /*
  * h5_mutate.c -- damages an HDF5 file in one named way, for the hostile-
- * input tests of adem-analyze (test_adem_analyze.sh).  Uses HDF5 only.
+ * input tests of adem-analyze (test_adem_analyze.sh) and adem-deposit
+ * --resume (test_failures.sh).  Uses HDF5 only.
  *
  *     h5_mutate FILE delete OBJECT            remove a dataset, group or
  *                                             root attribute ("@name")
@@ -18,6 +19,12 @@
  *     h5_mutate FILE number NAME VALUE        set root attribute NAME to a
  *                                             double (a text replaced by a
  *                                             number: the wrong type)
+ *     h5_mutate FILE attr OBJECT NAME VALUE   set the existing numeric
+ *                                             attribute NAME of the group or
+ *                                             dataset OBJECT to VALUE, kept in
+ *                                             its type: read as a double for a
+ *                                             float attribute, as an unsigned
+ *                                             integer otherwise
  *     h5_mutate FILE flipraw DATASET K        invert byte K of the dataset's
  *                                             stored data (its first chunk)
  *                                             behind HDF5's back, as a bad
@@ -123,6 +130,34 @@ static int set_value(hid_t file, const char *name, size_t k, const char *text)
   return failed ? -1 : 0;
 }
 
+/* The attr operation: a numeric attribute rewritten in place, in the
+   type it has, as an editor of the file would leave it. */
+static int set_attribute(hid_t file, const char *object, const char *name,
+                         const char *text)
+{
+  hid_t o = H5Oopen(file, object, H5P_DEFAULT), a, type;
+  double d = strtod(text, NULL);
+  unsigned long long u = strtoull(text, NULL, 10);
+  int failed;
+  if (o < 0)
+    return -1;
+  if ((a = H5Aopen(o, name, H5P_DEFAULT)) < 0) {
+    H5Oclose(o);
+    return -1;
+  }
+  type = H5Aget_type(a);
+  if (H5Tget_class(type) == H5T_FLOAT)
+    failed = H5Awrite(a, H5T_NATIVE_DOUBLE, &d) < 0;
+  else if (H5Tget_class(type) == H5T_INTEGER)
+    failed = H5Awrite(a, H5T_NATIVE_ULLONG, &u) < 0;
+  else
+    failed = 1;
+  H5Tclose(type);
+  H5Aclose(a);
+  H5Oclose(o);
+  return failed ? -1 : 0;
+}
+
 /* The flipraw operation: where HDF5 stored the first chunk (or the
    contiguous data) of DATASET, then one byte changed with plain stdio. */
 static int flip_raw(const char *path, const char *name, unsigned long long k)
@@ -204,6 +239,8 @@ int main(int argc, char **argv)
   } else if (strcmp(op, "set") == 0 && argc == 6) {
     failed = set_value(file, argv[3], (size_t)strtoul(argv[4], NULL, 10),
                        argv[5]) < 0;
+  } else if (strcmp(op, "attr") == 0 && argc == 6) {
+    failed = set_attribute(file, argv[3], argv[4], argv[5]) < 0;
   } else if (strcmp(op, "replace") == 0 && argc == 7) {
     failed = H5Ldelete(file, argv[3], H5P_DEFAULT) < 0 ||
              make_dataset(file, argv[3], argv[4], strtoull(argv[5], NULL, 10),

@@ -13,6 +13,17 @@
 #    one stored byte of the positions    1     Fletcher32 checksum
 #    one stored byte of the snapshots    1     Fletcher32 checksum
 #    one byte of the configuration text  1     Fletcher32 checksum
+#    one byte of /state_scalars_text     1     Fletcher32 checksum
+#    a digit of the attribute w changed  1     attribute /state/world/def/
+#      (/state/world/def/model)                model/w is ..., but its
+#                                              checksummed copy ... says
+#    the attribute world/steps changed   1     attribute /state/world/steps
+#    the attribute deposit/def/seed      1     attribute /state/deposit/def/
+#      changed                                 seed is '7'
+#    /state_scalars_text deleted         1     /state_scalars_text is missing
+#    no checkpoint_format (format 1)     1     checkpoint of an older
+#                                              adem-deposit
+#    checkpoint_format 3                 1     checkpoint file of format 3
 #    a velocity dataset deleted          1     world/particles/velocity is missing
 #    pair indices holding doubles        1     world/pairs/i is f64
 #    an in_contact flag of 7             1     world/wall/in_contact[0] = 7
@@ -25,6 +36,9 @@
 #    an attribute header that crashes    1     crashed the HDF5 library (or
 #      HDF5 (read in a child process)          HDF5's refusal)
 #    20 copies with 4 random bytes each  0/1   never a crash
+#
+#    and the seed attribute rewritten with its own value resumes (exit 0):
+#    the comparison with the checksummed copy is exact, not a false alarm.
 #
 # 2. A full disk (a file size limit, ulimit -f, between the sizes of two
 #    checkpoints): the run stops with exit 1 naming the checkpoint and the
@@ -119,6 +133,27 @@ damaged "flipped byte in the snapshots" flipraw /snapshot_position 7 &&
   hostile "flipped byte in the snapshots" bad.h5 "Fletcher32 checksum"
 damaged "flipped byte in the configuration" flipraw /configuration_text 20 &&
   hostile "flipped byte in the configuration" bad.h5 "Fletcher32 checksum"
+damaged "flipped byte in the attributes' copy" flipraw /state_scalars_text 30 &&
+  hostile "flipped byte in the attributes' copy" bad.h5 "Fletcher32 checksum"
+# Attributes carry no checksum; their copy in /state_scalars_text does.
+damaged "a digit of w changed" attr /state/world/def/model w 0.031 &&
+  hostile "a digit of w changed" bad.h5 \
+    "attribute /state/world/def/model/w is '0x1.fbe76c8b43958p-6', but its checksummed copy in /state_scalars_text says '0x1.eb851eb851eb8p-6'"
+damaged "the step counter changed" attr /state/world steps 5 &&
+  hostile "the step counter changed" bad.h5 "attribute /state/world/steps is '5', but its checksummed copy"
+damaged "the seed changed" attr /state/deposit/def seed 7 &&
+  hostile "the seed changed" bad.h5 "attribute /state/deposit/def/seed is '7', but its checksummed copy in /state_scalars_text says '2385'"
+damaged "no checksummed copy of the attributes" delete /state_scalars_text &&
+  hostile "no checksummed copy of the attributes" bad.h5 "dataset /state_scalars_text is missing"
+damaged "a checkpoint of format 1" delete @checkpoint_format &&
+  hostile "a checkpoint of format 1" bad.h5 "is a checkpoint of an older adem-deposit: it has no attribute checkpoint_format"
+damaged "a checkpoint of format 3" attr / checkpoint_format 3 &&
+  hostile "a checkpoint of format 3" bad.h5 "is a checkpoint file of format 3; this adem"
+if damaged "the seed rewritten with its own value" attr /state/deposit/def seed 2385; then
+  run --resume bad.h5 -q -o same.h5 checkpoint=same.ckpt.h5
+  expect "the seed rewritten with its own value: resumed" 0
+  rm -f same.h5 same.xdmf
+fi
 damaged "velocities deleted" delete /state/world/particles/velocity &&
   hostile "velocities deleted" bad.h5 "world/particles/velocity is missing"
 damaged "pair indices of doubles" replace /state/world/pairs/i f64 3 1 &&

@@ -5,6 +5,7 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include <getopt.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -98,8 +99,10 @@ static void print_help(void)
     "written (disk full, file size limit) the run stops and the last good\n"
     "checkpoint is left as it was; if the result cannot be written at the end,\n"
     "the final state goes to the checkpoint, so that --resume only has to write\n"
-    "the result again.  A checkpoint carries checksums (HDF5's Fletcher-32): a\n"
-    "damaged one is refused, never continued from.\n"
+    "the result again.  A checkpoint carries checksums: HDF5's Fletcher-32 on\n"
+    "every dataset, and the values kept in attributes (which HDF5 does not\n"
+    "checksum) again in checksummed datasets, compared on reading.  A damaged\n"
+    "checkpoint is refused, never continued from.\n"
     "\n"
     "A sphere that rises above the release height is removed (rebound=remove,\n"
     "an open top), re-released (rerelease) or reflected (lid).  A run that\n"
@@ -146,14 +149,35 @@ char *config_text(const run_config *cfg)
  * library's state (adem_deposit_save()) under the group /state, and the
  * snapshots taken so far.  Each array of the state is written under its
  * own name: one of rank 0 as an attribute of its group, any other as a
- * dataset (checksummed, h5out.h), so that h5dump or h5py read every field
- * (doc/C-reliability.md lists them).  It is written like every output: in
- * memory, then atomically over the previous checkpoint, which therefore
- * stays intact until the new one is complete.
+ * dataset, so that h5dump or h5py read every field (doc/C-reliability.md
+ * lists them).  It is written like every output: in memory, then
+ * atomically over the previous checkpoint, which therefore stays intact
+ * until the new one is complete.
+ *
+ * Nothing damaged is continued from.  Every dataset carries HDF5's
+ * Fletcher-32 checksum (h5out.h), which HDF5 checks as it reads; an
+ * attribute carries none, so every value kept in one is written a second
+ * time as text in a dataset: the configuration attribute as
+ * /configuration_text (what --resume reads), and the rank-0 arrays of the
+ * state -- the definitions of the world, model and deposition, the
+ * counters -- as /state_scalars_text (scalars_text() below).  Reading
+ * rebuilds that text from the attributes it read and refuses the file if
+ * the two differ, naming the first attribute that does.
  */
 
 /* The group that holds the library's state. */
 #define STATE_GROUP "/state"
+/* The checksummed copy of the state's attributes. */
+#define SCALARS_TEXT "/state_scalars_text"
+
+/*
+ * The layout of the checkpoint file, its root attribute checkpoint_format
+ * (the library's state within it has its own version, /state's
+ * format_version).  Format 2 is the one with /state_scalars_text; a file
+ * without checkpoint_format is of format 1, which has no such copy, and is
+ * refused, as its attributes cannot be checked.
+ */
+#define CHECKPOINT_FORMAT 2u
 
 /* Opens (creating it and its parents as needed) the group path, an
    absolute path; negative on failure. */
@@ -228,6 +252,160 @@ static int write_state_array(hid_t file, const adem_state_array *a)
   return failed ? -1 : 0;
 }
 
+/* qsort() order of rank-0 arrays: by name. */
+static int by_name(const void *a, const void *b)
+{
+  const adem_state_array *const *x = a, *const *y = b;
+  return strcmp((*x)->name, (*y)->name);
+}
+
+/* One value of the text: exact, and one line whatever it holds. */
+static void print_scalar(FILE *fp, const adem_state_array *a)
+{
+  const unsigned char *t;
+  double d;
+  switch (a->type) {
+  case ADEM_STATE_F64:
+    d = *(const double *)a->data;
+    if (isnan(d)) {   /* %a does not show a NaN's payload; its bits do */
+      unsigned long long bits;
+      memcpy(&bits, &d, sizeof bits);
+      fprintf(fp, "nan(0x%016llx)", bits);
+    } else {
+      fprintf(fp, "%a", d);
+    }
+    break;
+  case ADEM_STATE_U64:
+    fprintf(fp, "%llu", *(const unsigned long long *)a->data);
+    break;
+  case ADEM_STATE_TEXT:
+    fputc('"', fp);
+    for (t = a->data; *t != '\0'; t++)
+      if (*t < 0x20 || *t >= 0x7f || *t == '"' || *t == '\\')
+        fprintf(fp, "\\x%02x", *t);
+      else
+        fputc(*t, fp);
+    fputc('"', fp);
+    break;
+  default:
+    fprintf(fp, "(%s)", adem_state_type_name(a->type));
+  }
+}
+
+/*
+ * The canonical text of the state's rank-0 arrays, the ones a checkpoint
+ * keeps in attributes: a line "name = value" for each, in strcmp() order
+ * of the names (so that it does not depend on the order in which HDF5
+ * lists a group's attributes), doubles in %a (hexadecimal: every bit of
+ * the binary64, so the text is as exact as the attribute), integers in
+ * decimal, texts in double quotes with '"', '\' and every byte outside
+ * printable ASCII as \xHH.  For example
+ *
+ *     world/def/model/w = 0x1.eb851eb851eb8p-6
+ *     world/steps = 120000
+ *
+ * malloc'ed; NULL if out of memory.
+ */
+static char *scalars_text(const adem_state *state)
+{
+  size_t n = adem_state_count(state), k, m = 0;
+  const adem_state_array **scalars = malloc((n + 1) * sizeof *scalars);
+  char *text = NULL;
+  size_t size = 0;
+  FILE *fp;
+  if (scalars == NULL)
+    return NULL;
+  for (k = 0; k < n; k++)
+    if (adem_state_get(state, k)->rank == 0)
+      scalars[m++] = adem_state_get(state, k);
+  qsort(scalars, m, sizeof *scalars, by_name);
+  if ((fp = open_memstream(&text, &size)) != NULL) {
+    for (k = 0; k < m; k++) {
+      fprintf(fp, "%s = ", scalars[k]->name);
+      print_scalar(fp, scalars[k]);
+      fputc('\n', fp);
+    }
+    if (fclose(fp) != 0) {
+      free(text);
+      text = NULL;
+    }
+  }
+  free(scalars);
+  return text;
+}
+
+/* One line of a scalars_text(): its length, and its name and value (the
+   parts before and after " = "; a line without one is all name). */
+typedef struct {
+  size_t len;
+  int name_len, value_len;
+  const char *value;
+} scalar_line;
+
+static scalar_line split_line(const char *line)
+{
+  scalar_line l;
+  size_t k;
+  l.len = strcspn(line, "\n");
+  l.name_len = (int)l.len;
+  l.value = line + l.len;
+  l.value_len = 0;
+  for (k = 0; k + 3 <= l.len; k++)
+    if (memcmp(line + k, " = ", 3) == 0) {
+      l.name_len = (int)k;
+      l.value = line + k + 3;
+      l.value_len = (int)(l.len - k - 3);
+      break;
+    }
+  return l;
+}
+
+/*
+ * Compares the text rebuilt from the attributes read (`read`) with the
+ * checksummed copy (`copy`), both in scalars_text() order; on the first
+ * line that differs leaves a message naming the attribute in f->error and
+ * returns -1.
+ */
+static int check_scalars(h5in_file *f, const char *read, const char *copy)
+{
+  const char *r = read, *c = copy;
+  while (*r != '\0' || *c != '\0') {
+    scalar_line lr = split_line(r), lc = split_line(c);
+    int order;
+    if (lr.len == lc.len && strncmp(r, c, lr.len) == 0) {
+      r += lr.len + (r[lr.len] == '\n');
+      c += lc.len + (c[lc.len] == '\n');
+      continue;
+    }
+    /* The first difference: the same name with another value, or an
+       attribute that only one of the two has (the one whose name comes
+       first: the other text, sorted, has passed it). */
+    order = *r == '\0' ? 1 : *c == '\0' ? -1
+          : strncmp(r, c, (size_t)(lr.name_len < lc.name_len ? lr.name_len
+                                                             : lc.name_len));
+    if (order == 0 && lr.name_len != lc.name_len)
+      order = lr.name_len < lc.name_len ? -1 : 1;
+    if (order == 0)
+      snprintf(f->error, sizeof f->error, "'%s': attribute %s/%.*s is '%.*s', "
+               "but its checksummed copy in %s says '%.*s': the file was "
+               "damaged or edited after it was written (HDF5 checksums "
+               "datasets, not attributes)", f->path, STATE_GROUP, lr.name_len,
+               r, lr.value_len, lr.value, SCALARS_TEXT, lc.value_len, lc.value);
+    else if (order < 0)
+      snprintf(f->error, sizeof f->error, "'%s': attribute %s/%.*s is not in "
+               "the checksummed copy %s: the file was damaged or edited after "
+               "it was written", f->path, STATE_GROUP, lr.name_len, r,
+               SCALARS_TEXT);
+    else
+      snprintf(f->error, sizeof f->error, "'%s': attribute %s/%.*s, listed in "
+               "the checksummed copy %s, is missing: the file was damaged or "
+               "edited after it was written", f->path, STATE_GROUP,
+               lc.name_len, c, SCALARS_TEXT);
+    return -1;
+  }
+  return 0;
+}
+
 int write_checkpoint(const run_config *cfg, const adem_deposit *dep,
                             const snapshots *snaps)
 {
@@ -236,7 +414,7 @@ int write_checkpoint(const run_config *cfg, const adem_deposit *dep,
   size_t k, rows = 0;
   adem_error err;
   hid_t file;
-  char *text;
+  char *text, *scalars;
   int failed;
   double *times = NULL, *x = NULL;
   unsigned long long *step = NULL, *count = NULL;
@@ -248,12 +426,13 @@ int write_checkpoint(const run_config *cfg, const adem_deposit *dep,
   for (k = 0; k < snaps->count; k++)
     rows += snaps->items[k].n;
   text = config_text(cfg);
+  scalars = scalars_text(state);
   file = h5out_create();
   times = malloc((snaps->count + 1) * sizeof *times);
   step = malloc((snaps->count + 1) * sizeof *step);
   count = malloc((snaps->count + 1) * sizeof *count);
   x = malloc((3 * rows + 1) * sizeof *x);
-  failed = file < 0 || !text || !times || !step || !count || !x;
+  failed = file < 0 || !text || !scalars || !times || !step || !count || !x;
   if (!failed) {
     size_t at = 0;
     for (k = 0; k < snaps->count; k++) {
@@ -264,6 +443,7 @@ int write_checkpoint(const run_config *cfg, const adem_deposit *dep,
       at += snaps->items[k].n;
     }
     failed = h5out_attr_text(file, "creator", "adem-deposit checkpoint") ||
+             h5out_attr_u64(file, "checkpoint_format", CHECKPOINT_FORMAT) ||
              h5out_attr_text(file, "adem_version", adem_version()) ||
              h5out_attr_text(file, "configuration", text) ||
              h5out_attr_u64(file, "steps", adem_world_steps(w)) ||
@@ -272,6 +452,9 @@ int write_checkpoint(const run_config *cfg, const adem_deposit *dep,
                 attribute it does not): a changed digit is then refused */
              h5out_bytes(file, "configuration_text", text, strlen(text),
                          "the configuration attribute, checksummed") ||
+             h5out_bytes(file, SCALARS_TEXT + 1, scalars, strlen(scalars),
+                         "every attribute under /state as 'name = value' "
+                         "lines (doubles in %a), checksummed") ||
              h5out_u64s(file, "snapshot_step", step, snaps->count, 1, NULL) ||
              h5out_doubles(file, "snapshot_time", times, snaps->count, 1, "s", NULL) ||
              h5out_u64s(file, "snapshot_count", count, snaps->count, 1, NULL) ||
@@ -282,6 +465,7 @@ int write_checkpoint(const run_config *cfg, const adem_deposit *dep,
   }
   adem_state_free(state);
   free(text);
+  free(scalars);
   free(times);
   free(step);
   free(count);
@@ -427,13 +611,68 @@ int probe_checkpoint(void *path)
   return status;
 }
 
+/* A dataset of text, as h5out_bytes() writes it, into *text (malloc'ed,
+   NUL-terminated); -1 with f->error set. */
+static int read_text(h5in_file *f, const char *name, char **text)
+{
+  unsigned long long *bytes = NULL;
+  size_t n = 0, k;
+  *text = NULL;
+  if (h5in_u64s(f, name, NULL, &n, &bytes) != 0)
+    return -1;
+  for (k = 0; k < n; k++)
+    if (bytes[k] == 0 || bytes[k] > 255) {
+      snprintf(f->error, sizeof f->error, "'%s': dataset %s holds %llu at %lu, "
+               "not a character of text", f->path, name, bytes[k],
+               (unsigned long)k);
+      free(bytes);
+      return -1;
+    }
+  if ((*text = malloc(n + 1)) == NULL) {
+    snprintf(f->error, sizeof f->error, "out of memory");
+    free(bytes);
+    return -1;
+  }
+  for (k = 0; k < n; k++)
+    (*text)[k] = (char)bytes[k];
+  (*text)[n] = '\0';
+  free(bytes);
+  return 0;
+}
+
+/* Whether f is a checkpoint file of CHECKPOINT_FORMAT; -1 with f->error
+   set if not. */
+static int check_format(h5in_file *f)
+{
+  unsigned long long format;
+  if (H5Aexists_by_name(f->id, "/", "checkpoint_format", H5P_DEFAULT) <= 0) {
+    snprintf(f->error, sizeof f->error, "'%s' is a checkpoint of an older "
+             "adem-deposit: it has no attribute checkpoint_format (file format "
+             "1), nor a checksummed copy of the attributes under %s; this adem "
+             "%s reads checkpoint files of format %u: resume it with the adem "
+             "that wrote it", f->path, STATE_GROUP, adem_version(),
+             CHECKPOINT_FORMAT);
+    return -1;
+  }
+  if (h5in_attr_u64(f, "/", "checkpoint_format", &format) != 0)
+    return -1;
+  if (format != CHECKPOINT_FORMAT) {
+    snprintf(f->error, sizeof f->error, "'%s' is a checkpoint file of format "
+             "%llu; this adem %s reads format %u: resume it with the adem "
+             "that wrote it", f->path, format, adem_version(),
+             CHECKPOINT_FORMAT);
+    return -1;
+  }
+  return 0;
+}
+
 int read_checkpoint(const char *path, checkpoint *c)
 {
   h5in_file f;
-  char *creator = NULL;
-  unsigned long long *step = NULL, *count = NULL, *text = NULL;
+  char *creator = NULL, *scalars = NULL, *rebuilt = NULL;
+  unsigned long long *step = NULL, *count = NULL;
   double *times = NULL, *x = NULL;
-  size_t rows, n_snap = 0, n_x = 0, n_text = 0, k, at = 0;
+  size_t rows, n_snap = 0, n_x = 0, k, at = 0;
   int ok;
   memset(c, 0, sizeof *c);
   if (h5in_open(&f, path) != 0) {
@@ -446,29 +685,21 @@ int read_checkpoint(const char *path, checkpoint *c)
              "adem-deposit checkpoint", path, creator);
     ok = 0;
   }
-  ok = ok && h5in_u64s(&f, "/configuration_text", NULL, &n_text, &text) == 0 &&
+  ok = ok && check_format(&f) == 0 &&
+       read_text(&f, "/configuration_text", &c->configuration) == 0 &&
+       read_text(&f, SCALARS_TEXT, &scalars) == 0 &&
        h5in_u64s(&f, "/snapshot_step", NULL, &n_snap, &step) == 0 &&
        h5in_u64s(&f, "/snapshot_count", &n_snap, &rows, &count) == 0 &&
        h5in_doubles(&f, "/snapshot_time", 1, &n_snap, &rows, &times) == 0 &&
        h5in_doubles(&f, "/snapshot_position", 3, NULL, &n_x, &x) == 0;
   if (ok) {
-    c->configuration = malloc(n_text + 1);
-    ok = c->configuration != NULL;
-    for (k = 0; ok && k < n_text; k++) {
-      if (text[k] == 0 || text[k] > 255) {
-        snprintf(f.error, sizeof f.error, "'%s': dataset /configuration_text holds "
-                 "%llu at %lu, not a character of text", path, text[k],
-                 (unsigned long)k);
-        ok = 0;
-      }
-      c->configuration[k] = (char)text[k];
-    }
-    if (ok)
-      c->configuration[n_text] = '\0';
-  }
-  if (ok) {
     c->state = read_state(&f);
     ok = c->state != NULL;
+  }
+  /* The attributes read against their checksummed copy. */
+  if (ok) {
+    rebuilt = scalars_text(c->state);
+    ok = rebuilt != NULL && check_scalars(&f, rebuilt, scalars) == 0;
   }
   if (ok) {
     c->snaps.items = malloc((n_snap + 1) * sizeof *c->snaps.items);
@@ -499,7 +730,8 @@ int read_checkpoint(const char *path, checkpoint *c)
     cli_error("--resume: %s", f.error[0] ? f.error : "out of memory");
   h5in_close(&f);
   free(creator);
-  free(text);
+  free(scalars);
+  free(rebuilt);
   free(step);
   free(count);
   free(times);

@@ -60,8 +60,10 @@ int write_checkpoint(const run_config *cfg, const adem_deposit *dep,
                      const snapshots *snaps);
 
 /* Reads and checks the checkpoint at path into *c (all of it, or nothing:
-   checkpoint_free() is safe either way).  0, or CLI_EXIT_FAILURE with the
-   message printed ("--resume: ..."). */
+   checkpoint_free() is safe either way): its format, every dataset's
+   checksum, and the attributes under /state against their checksummed
+   copy.  0, or CLI_EXIT_FAILURE with the message printed ("--resume:
+   ..."). */
 int read_checkpoint(const char *path, checkpoint *c);
 
 /* read_checkpoint() for h5in_run_isolated(): path is the file's. */
