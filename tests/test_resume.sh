@@ -59,12 +59,24 @@ grep -q -- "--resume 'c.ckpt.h5'" c.txt && ok "SIGTERM says how to resume" || no
 [ -s c.ckpt.h5 ] && ok "SIGTERM wrote a checkpoint" || no "SIGTERM wrote no checkpoint"
 [ ! -e c.h5 ] && ok "SIGTERM left no output" || no "SIGTERM left c.h5"
 
+# resuming a copy: the copy is where the run goes on; the original stays
+cp c.ckpt.h5 copy.ckpt.h5
+$deposit --resume copy.ckpt.h5 -o c3.h5 -q > h.txt 2>&1
+status=$?
+[ $status -eq 0 ] && [ -s c3.h5 ] && ok "resume from a copy" || no "resume from a copy: status $status, $(cat h.txt)"
+[ -s c.ckpt.h5 ] && ok "the original checkpoint is left alone when a copy is resumed" \
+                 || no "resuming a copy removed the original checkpoint"
+[ ! -e copy.ckpt.h5 ] && ok "the resumed copy is removed after the complete run" \
+                      || no "the resumed copy was left after the complete run"
+
 # a changed configuration is refused; a safe change is accepted
 $deposit --resume c.ckpt.h5 U0=0.6 -q > d.txt 2>&1
 status=$?
 [ $status -eq 2 ] && grep -q "U0" d.txt && ok "changed U0 refused" || no "changed U0: status $status, $(cat d.txt)"
 $deposit --resume c.ckpt.h5 threads=2 -o c2.h5 -q > e.txt 2>&1
 [ $? -eq 0 ] && [ -s c2.h5 ] && ok "resume with threads=2 and another output" || no "safe resume: $(cat e.txt)"
+out=$($same c2.h5 c3.h5)
+[ $? -eq 0 ] && ok "a copy resumes to the same result ($out)" || no "a copy resumed differently: $out"
 
 # not a checkpoint: refused with a message
 printf 'not hdf5' > junk.h5

@@ -70,7 +70,9 @@ static void print_help(void)
     "      --resume CKPT   continue the run saved in the checkpoint CKPT; only\n"
     "                      output, threads, checkpoint* and snapshot_every may\n"
     "                      be changed (key=value); the result is the same, bit\n"
-    "                      for bit, as that of the run never interrupted\n");
+    "                      for bit, as that of the run never interrupted; later\n"
+    "                      checkpoints replace CKPT, which is removed when the\n"
+    "                      run is complete (checkpoint=FILE to choose another)\n");
   cli_print_option_help(&option_table, CLI_OPT_OUTPUT);
   printf(
     "      --print-config  print the resolved configuration (every key) in\n"
@@ -838,6 +840,12 @@ int deposit_parse_options(int argc, char **argv, run_config *cfg,
                 o->resume);
       return CLI_EXIT_FAILURE;
     }
+    /* The run goes on in the file it was resumed from: its later
+       checkpoints replace CKPT, and CKPT is removed when the run is
+       complete; the file named in the stored configuration (the original,
+       if CKPT is a copy) is left alone.  checkpoint=FILE overrides. */
+    if ((status = config_set(&saved, "checkpoint", o->resume, "--resume")) != 0)
+      return status;
     *cfg = saved;
   } else if (config_file && (status = config_read_file(cfg, config_file)) != 0) {
     return status;
