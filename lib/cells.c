@@ -62,6 +62,7 @@
 
 #include "adem/cells.h"
 #include "error_priv.h"
+#include "rules.h"
 #include "hot.h"
 #include "periodic.h"
 
@@ -118,67 +119,25 @@ adem_cells_def adem_cells_def_default(void)
   return d;
 }
 
-/* The kinds of range a field can have; NaN fails each. */
-typedef enum {
-  RANGE_POSITIVE = ADEM_RULE_POSITIVE,        /* 0 < v < inf */
-  RANGE_NONNEGATIVE = ADEM_RULE_NONNEGATIVE,  /* 0 <= v < inf */
-  RANGE_FINITE = ADEM_RULE_FINITE             /* -inf < v < inf */
-} range_kind;
-
-typedef struct {
-  const char *field;     /* name as written in the struct */
-  size_t offset;         /* offsetof the double in adem_cells_def */
-  range_kind range;
-  const char *meaning;   /* what the field is, with its unit */
-} scalar_rule;
-
-static int in_range(double v, range_kind range)
-{
-  switch (range) {
-  case RANGE_POSITIVE:    return v > 0 && v < INFINITY;
-  case RANGE_NONNEGATIVE: return v >= 0 && v < INFINITY;
-  case RANGE_FINITE:      return v > -INFINITY && v < INFINITY;
-  }
-  return 0;
-}
-
-static const char *range_text(range_kind range)
-{
-  switch (range) {
-  case RANGE_POSITIVE:    return "> 0 and finite";
-  case RANGE_NONNEGATIVE: return ">= 0 and finite";
-  case RANGE_FINITE:      return "finite";
-  }
-  return "?";
-}
-
-static const scalar_rule def_rules[] = {
-  { "L_x",   offsetof(adem_cells_def, L_x),   RANGE_POSITIVE,
+static const rule_field def_rules[] = {
+  { "L_x",   offsetof(adem_cells_def, L_x),   ADEM_RULE_POSITIVE,
     "the period of the box in x (m)" },
-  { "L_y",   offsetof(adem_cells_def, L_y),   RANGE_POSITIVE,
+  { "L_y",   offsetof(adem_cells_def, L_y),   ADEM_RULE_POSITIVE,
     "the period of the box in y (m)" },
-  { "z_min", offsetof(adem_cells_def, z_min), RANGE_FINITE,
+  { "z_min", offsetof(adem_cells_def, z_min), ADEM_RULE_FINITE,
     "the height of the substrate wall (m)" },
-  { "range", offsetof(adem_cells_def, range), RANGE_NONNEGATIVE,
+  { "range", offsetof(adem_cells_def, range), ADEM_RULE_NONNEGATIVE,
     "the interaction range beyond touching (m)" },
-  { "skin",  offsetof(adem_cells_def, skin),  RANGE_POSITIVE,
+  { "skin",  offsetof(adem_cells_def, skin),  ADEM_RULE_POSITIVE,
     "the Verlet skin (m)" },
 };
 
 adem_status adem_cells_def_validate(const adem_cells_def *def, adem_error *err)
 {
-  size_t k;
   if (def == NULL)
     return adem_error_set(err, ADEM_EINVAL, "cells def is NULL");
-  for (k = 0; k < sizeof def_rules / sizeof def_rules[0]; k++) {
-    double v = *(const double *)((const char *)def + def_rules[k].offset);
-    if (!in_range(v, def_rules[k].range))
-      return adem_error_range(err, "cells", def_rules[k].field, v,
-                              (adem_rule)def_rules[k].range, "%s must be %s",
-                              def_rules[k].meaning,
-                              range_text(def_rules[k].range));
-  }
-  return adem_error_clear(err);
+  return rules_check(def, def_rules, sizeof def_rules / sizeof def_rules[0],
+                     "cells", err);
 }
 
 /* ------------------------------------------------------------------ */

@@ -34,6 +34,7 @@
 #include "adem/integrate.h"
 #include "adem/version.h"
 #include "error_priv.h"
+#include "rules.h"
 #include "state_priv.h"
 #include "world_priv.h"
 
@@ -141,8 +142,6 @@ static double oscillation_period(const adem_world_def *world, double r_p)
   return 2.0 * M_PI * sqrt(p.m_eff / adem_jkr_stiffness(&p, p.a0));
 }
 
-static int nonneg_finite(double v) { return v >= 0 && v < INFINITY; }
-
 adem_status adem_deposit_def_validate(const adem_deposit_def *def,
                                       const adem_world_def *world,
                                       adem_error *err)
@@ -165,24 +164,24 @@ adem_status adem_deposit_def_validate(const adem_deposit_def *def,
   if (!(def->U0 > 0 && def->U0 < INFINITY))
     return adem_error_range(err, NULL, "U0", def->U0, ADEM_RULE_POSITIVE,
                             "the release speed (m/s) must be > 0 and finite");
-  if (!nonneg_finite(def->H))
+  if (!rule_holds(def->H, ADEM_RULE_NONNEGATIVE))
     return adem_error_range(err, NULL, "H", def->H, ADEM_RULE_NONNEGATIVE,
                             "the release height (m) must be > 0 (or 0: 4 L) "
                             "and finite");
-  if (!nonneg_finite(def->release_interval))
+  if (!rule_holds(def->release_interval, ADEM_RULE_NONNEGATIVE))
     return adem_error_range(err, NULL, "release_interval", def->release_interval,
                             ADEM_RULE_NONNEGATIVE,
                             "it must be > 0 s (or 0: (H/U0)/50) and finite");
-  if (!nonneg_finite(def->top_gap))
+  if (!rule_holds(def->top_gap, ADEM_RULE_NONNEGATIVE))
     return adem_error_range(err, NULL, "top_gap", def->top_gap,
                             ADEM_RULE_NONNEGATIVE,
                             "it must be > 0 m (or 0: 4 r_p) and finite");
-  if (!nonneg_finite(def->rest_window))
+  if (!rule_holds(def->rest_window, ADEM_RULE_NONNEGATIVE))
     return adem_error_range(err, NULL, "rest_window", def->rest_window,
                             ADEM_RULE_NONNEGATIVE,
                             "it must be > 0 s (or 0: 100 oscillation periods) "
                             "and finite");
-  if (!nonneg_finite(def->rest_energy_fraction))
+  if (!rule_holds(def->rest_energy_fraction, ADEM_RULE_NONNEGATIVE))
     return adem_error_range(err, NULL, "rest_energy_fraction",
                             def->rest_energy_fraction, ADEM_RULE_NONNEGATIVE,
                             "it must be >= 0 and finite");
@@ -191,7 +190,7 @@ adem_status adem_deposit_def_validate(const adem_deposit_def *def,
                             ADEM_RULE_RANGE,
                             "the fraction of spheres that may be in flight at "
                             "rest must be in [0, 1]");
-  if (!nonneg_finite(def->time_limit))
+  if (!rule_holds(def->time_limit, ADEM_RULE_NONNEGATIVE))
     return adem_error_range(err, NULL, "time_limit", def->time_limit,
                             ADEM_RULE_NONNEGATIVE,
                             "it must be > 0 s (or 0: the default) and finite");

@@ -27,6 +27,7 @@
 
 #include "adem/error.h"
 #include "error_priv.h"
+#include "rules.h"
 
 const char *adem_strerror(adem_status status)
 {
@@ -122,4 +123,19 @@ adem_status adem_error_clear(adem_error *err)
     clear_field(err);
   }
   return ADEM_OK;
+}
+
+adem_status rules_check(const void *object, const rule_field *rules,
+                        size_t n_rules, const char *object_name,
+                        adem_error *err)
+{
+  size_t k;
+  for (k = 0; k < n_rules; k++) {
+    double v = *(const double *)((const char *)object + rules[k].offset);
+    if (!rule_holds(v, rules[k].rule))
+      return adem_error_range(err, object_name, rules[k].field, v,
+                              rules[k].rule, "%s must be %s", rules[k].meaning,
+                              rule_text(rules[k].rule));
+  }
+  return adem_error_clear(err);
 }

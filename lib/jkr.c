@@ -57,6 +57,7 @@
 
 #include "adem/jkr.h"
 #include "error_priv.h"
+#include "rules.h"
 #include "laws.h"
 
 #ifndef M_PI
@@ -75,23 +76,21 @@
 /* Pair properties                                                     */
 /* ------------------------------------------------------------------ */
 
-static int positive_finite(double v) { return v > 0 && v < INFINITY; }
-
 adem_status adem_jkr_pair_effective(double R, double m_eff, double E_eff,
                                     double G_eff, double w, adem_pair *pair,
                                     adem_error *err)
 {
   adem_pair p;
-  if (!positive_finite(R))
+  if (!rule_holds(R, ADEM_RULE_POSITIVE))
     return adem_error_range(err, "pair", "R", R, ADEM_RULE_POSITIVE,
                             "the effective radius (m) must be > 0 and finite");
-  if (!positive_finite(m_eff))
+  if (!rule_holds(m_eff, ADEM_RULE_POSITIVE))
     return adem_error_range(err, "pair", "m_eff", m_eff, ADEM_RULE_POSITIVE,
                             "the effective mass (kg) must be > 0 and finite");
-  if (!positive_finite(E_eff))
+  if (!rule_holds(E_eff, ADEM_RULE_POSITIVE))
     return adem_error_range(err, "pair", "E_eff", E_eff, ADEM_RULE_POSITIVE,
                             "the effective modulus (Pa) must be > 0 and finite");
-  if (!positive_finite(G_eff))
+  if (!rule_holds(G_eff, ADEM_RULE_POSITIVE))
     return adem_error_range(err, "pair", "G_eff", G_eff, ADEM_RULE_POSITIVE,
                             "the effective shear modulus (Pa) must be > 0 and "
                             "finite");
@@ -120,7 +119,7 @@ adem_status adem_jkr_pair_effective(double R, double m_eff, double E_eff,
 
 static adem_status check_radius(double r, const char *name, adem_error *err)
 {
-  if (!positive_finite(r))
+  if (!rule_holds(r, ADEM_RULE_POSITIVE))
     return adem_error_range(err, NULL, name, r, ADEM_RULE_POSITIVE,
                             "the radius (m) must be > 0 and finite");
   return ADEM_OK;

@@ -31,16 +31,11 @@
 
 #include "adem/packing.h"
 #include "error_priv.h"
+#include "rules.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
-
-/* NaN fails both comparisons, so this is false for NaN as well as +-inf. */
-static int is_finite(double v)
-{
-  return v > -INFINITY && v < INFINITY;
-}
 
 /* ------------------------------------------------------------------ */
 /* The volume of a sphere between two planes                           */
@@ -53,7 +48,7 @@ double adem_packing_sphere_slab_volume(double r, double z_c, double z_lo,
   double a, b, p, q, s, t;
   /* Domain (written so that NaN fails): r >= 0 finite, z_c finite,
      z_lo <= z_hi with either end possibly infinite. */
-  if (!(r >= 0 && r < INFINITY) || !is_finite(z_c) || !(z_lo <= z_hi))
+  if (!(r >= 0 && r < INFINITY) || !rule_holds(z_c, ADEM_RULE_FINITE) || !(z_lo <= z_hi))
     return NAN;
   /* Heights from the centre, clipped to the sphere: -r <= a, b <= r. */
   a = z_lo - z_c;
@@ -94,7 +89,7 @@ static adem_status check_box(const char *func, const adem_packing_box *box,
   if (!(box->L_y > 0 && box->L_y < INFINITY))
     return adem_error_range(err, "box", "L_y", box->L_y, ADEM_RULE_POSITIVE,
                             "the box period in y (m) must be > 0 and finite");
-  if (!is_finite(box->z_wall))
+  if (!rule_holds(box->z_wall, ADEM_RULE_FINITE))
     return adem_error_range(err, "box", "z_wall", box->z_wall, ADEM_RULE_FINITE,
                             "the height of the wall (m) must be finite");
   return ADEM_OK;
@@ -105,10 +100,10 @@ static adem_status check_slab(const char *func, const adem_packing_slab *slab,
 {
   if (slab == NULL)
     return adem_error_set(err, ADEM_EINVAL, "%s: slab is NULL", func);
-  if (!is_finite(slab->z_lo))
+  if (!rule_holds(slab->z_lo, ADEM_RULE_FINITE))
     return adem_error_range(err, "slab", "z_lo", slab->z_lo, ADEM_RULE_FINITE,
                             "the bottom of the slab (m) must be finite");
-  if (!is_finite(slab->z_hi))
+  if (!rule_holds(slab->z_hi, ADEM_RULE_FINITE))
     return adem_error_range(err, "slab", "z_hi", slab->z_hi, ADEM_RULE_FINITE,
                             "the top of the slab (m) must be finite");
   if (!(slab->z_hi > slab->z_lo))
@@ -128,7 +123,7 @@ static adem_status check_heights(const char *func, size_t n, const double *z,
                           "particles", func, (unsigned long)n);
   for (k = 0; k < n; k++) {
     char field[32];
-    if (!is_finite(z[k])) {
+    if (!rule_holds(z[k], ADEM_RULE_FINITE)) {
       snprintf(field, sizeof field, "z[%lu]", (unsigned long)k);
       return adem_error_set_field(err, field, ADEM_RULE_FINITE,
                                   "centre heights (m) must be finite",
@@ -222,7 +217,7 @@ static adem_status check_contacts(const char *func, size_t n,
                                   "%s = %lu equals contacts.i[%lu]", field,
                                   (unsigned long)j, (unsigned long)c);
     }
-    if (need_F && !is_finite(contacts->F_n[c])) {
+    if (need_F && !rule_holds(contacts->F_n[c], ADEM_RULE_FINITE)) {
       snprintf(field, sizeof field, "contacts.F_n[%lu]", (unsigned long)c);
       return adem_error_set_field(err, field, ADEM_RULE_FINITE,
                                   "contact forces (N) must be finite",
@@ -532,7 +527,7 @@ adem_status adem_packing_force_histogram(size_t n,
                           edges == NULL ? "edges" : "hist");
   for (k = 0; k <= n_bins; k++) {
     char field[32];
-    if (!is_finite(edges[k])) {
+    if (!rule_holds(edges[k], ADEM_RULE_FINITE)) {
       snprintf(field, sizeof field, "edges[%lu]", (unsigned long)k);
       return adem_error_set_field(err, field, ADEM_RULE_FINITE,
                                   "bin edges must be finite",

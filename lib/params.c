@@ -14,6 +14,7 @@
 
 #include "adem/params.h"
 #include "error_priv.h"
+#include "rules.h"
 
 adem_material adem_material_default(void)
 {
@@ -36,73 +37,20 @@ adem_model adem_model_default(void)
   return m;
 }
 
-/* The kinds of range a scalar parameter can have. */
-typedef enum {
-  RANGE_POSITIVE = ADEM_RULE_POSITIVE,        /* 0 < v < inf */
-  RANGE_NONNEGATIVE = ADEM_RULE_NONNEGATIVE,  /* 0 <= v < inf */
-  RANGE_POISSON = ADEM_RULE_POISSON,          /* -1 < v < 0.5 */
-  RANGE_UNIT_OPEN = ADEM_RULE_UNIT_OPEN       /* 0 < v < 1 */
-} range_kind;
-
-typedef struct {
-  const char *field;     /* name as written in the struct and the config file */
-  size_t offset;         /* offsetof the double in the struct */
-  range_kind range;
-  const char *meaning;   /* what the field is, with its unit */
-} scalar_rule;
-
-static int in_range(double v, range_kind range)
-{
-  /* Written so that NaN fails every test. */
-  switch (range) {
-  case RANGE_POSITIVE:    return v > 0 && v < INFINITY;
-  case RANGE_NONNEGATIVE: return v >= 0 && v < INFINITY;
-  case RANGE_POISSON:     return v > -1 && v < 0.5;
-  case RANGE_UNIT_OPEN:   return v > 0 && v < 1;
-  }
-  return 0;
-}
-
-static const char *range_text(range_kind range)
-{
-  switch (range) {
-  case RANGE_POSITIVE:    return "> 0 and finite";
-  case RANGE_NONNEGATIVE: return ">= 0 and finite";
-  case RANGE_POISSON:     return "in (-1, 0.5)";
-  case RANGE_UNIT_OPEN:   return "in (0, 1)";
-  }
-  return "?";
-}
-
-static adem_status check_rules(const void *object, const scalar_rule *rules,
-                               size_t n_rules, const char *name,
-                               adem_error *err)
-{
-  size_t i;
-  for (i = 0; i < n_rules; i++) {
-    double v = *(const double *)((const char *)object + rules[i].offset);
-    if (!in_range(v, rules[i].range))
-      return adem_error_range(err, name, rules[i].field, v,
-                              (adem_rule)rules[i].range, "%s must be %s",
-                              rules[i].meaning, range_text(rules[i].range));
-  }
-  return adem_error_clear(err);
-}
-
-static const scalar_rule material_rules[] = {
-  { "E",   offsetof(adem_material, E),   RANGE_POSITIVE, "Young's modulus (Pa)" },
-  { "nu",  offsetof(adem_material, nu),  RANGE_POISSON,  "the Poisson ratio" },
-  { "rho", offsetof(adem_material, rho), RANGE_POSITIVE, "the density (kg/m^3)" },
+static const rule_field material_rules[] = {
+  { "E",   offsetof(adem_material, E),   ADEM_RULE_POSITIVE, "Young's modulus (Pa)" },
+  { "nu",  offsetof(adem_material, nu),  ADEM_RULE_POISSON,  "the Poisson ratio" },
+  { "rho", offsetof(adem_material, rho), ADEM_RULE_POSITIVE, "the density (kg/m^3)" },
 };
 
-static const scalar_rule model_rules[] = {
-  { "w",          offsetof(adem_model, w),          RANGE_NONNEGATIVE,
+static const rule_field model_rules[] = {
+  { "w",          offsetof(adem_model, w),          ADEM_RULE_NONNEGATIVE,
     "the work of adhesion (J/m^2)" },
-  { "mu_f",       offsetof(adem_model, mu_f),       RANGE_NONNEGATIVE,
+  { "mu_f",       offsetof(adem_model, mu_f),       ADEM_RULE_NONNEGATIVE,
     "the sliding friction coefficient" },
-  { "theta_crit", offsetof(adem_model, theta_crit), RANGE_UNIT_OPEN,
+  { "theta_crit", offsetof(adem_model, theta_crit), ADEM_RULE_UNIT_OPEN,
     "the critical rolling angle (rad)" },
-  { "alpha_n",    offsetof(adem_model, alpha_n),    RANGE_NONNEGATIVE,
+  { "alpha_n",    offsetof(adem_model, alpha_n),    ADEM_RULE_NONNEGATIVE,
     "the normal damping coefficient" },
 };
 
@@ -111,7 +59,7 @@ adem_status adem_material_validate(const adem_material *material,
 {
   if (material == NULL)
     return adem_error_set(err, ADEM_EINVAL, "material is NULL");
-  return check_rules(material, material_rules,
+  return rules_check(material, material_rules,
                      sizeof material_rules / sizeof material_rules[0],
                      name ? name : "material", err);
 }
@@ -124,7 +72,7 @@ adem_status adem_model_validate(const adem_model *model, const char *name,
     return adem_error_set(err, ADEM_EINVAL, "model is NULL");
   if (name == NULL)
     name = "model";
-  status = check_rules(model, model_rules,
+  status = rules_check(model, model_rules,
                        sizeof model_rules / sizeof model_rules[0], name, err);
   if (status)
     return status;

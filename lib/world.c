@@ -23,6 +23,7 @@
 
 #include "adem/world.h"
 #include "error_priv.h"
+#include "rules.h"
 #include "state_priv.h"
 #include "timestep.h"
 #include "world_impl.h"
@@ -55,8 +56,6 @@ adem_world_def adem_world_def_default(void)
   return d;
 }
 
-static int finite_positive(double v) { return v > 0 && v < INFINITY; }
-
 /* The one wording of the rule for a thread count, in the definition and
    in adem_world_set_threads(). */
 static adem_status threads_out_of_range(int threads, adem_error *err)
@@ -69,10 +68,10 @@ static adem_status threads_out_of_range(int threads, adem_error *err)
 adem_status world_def_check_fields(const adem_world_def *def, adem_error *err)
 {
   adem_status status;
-  if (!finite_positive(def->L_x))
+  if (!rule_holds(def->L_x, ADEM_RULE_POSITIVE))
     return adem_error_range(err, NULL, "L_x", def->L_x, ADEM_RULE_POSITIVE,
                             "the box period (m) must be > 0 and finite");
-  if (!finite_positive(def->L_y))
+  if (!rule_holds(def->L_y, ADEM_RULE_POSITIVE))
     return adem_error_range(err, NULL, "L_y", def->L_y, ADEM_RULE_POSITIVE,
                             "the box period (m) must be > 0 and finite");
   if (def->wall != 0 && def->wall != 1)
@@ -94,14 +93,14 @@ adem_status world_def_check_fields(const adem_world_def *def, adem_error *err)
       (status = adem_material_validate(&def->wall_material, "wall_material", err)) ||
       (status = adem_model_validate(&def->model, "model", err)))
     return status;
-  if (!finite_positive(def->r_min))
+  if (!rule_holds(def->r_min, ADEM_RULE_POSITIVE))
     return adem_error_range(err, NULL, "r_min", def->r_min, ADEM_RULE_POSITIVE,
                             "the smallest radius (m) must be > 0 and finite");
   if (!(def->r_max >= def->r_min && def->r_max < INFINITY))
     return adem_error_range(err, NULL, "r_max", def->r_max, ADEM_RULE_RANGE,
                             "the largest radius (m) must be >= r_min = %g and "
                             "finite", def->r_min);
-  if (!finite_positive(def->U0))
+  if (!rule_holds(def->U0, ADEM_RULE_POSITIVE))
     return adem_error_range(err, NULL, "U0", def->U0, ADEM_RULE_POSITIVE,
                             "the impact speed (m/s) must be > 0 and finite");
   if (!(def->skin >= 0 && def->skin < INFINITY))
@@ -124,12 +123,12 @@ adem_status world_def_check_fields(const adem_world_def *def, adem_error *err)
                                 "it must be 0 (every sphere stepped) or 1 "
                                 "(settled spheres sleep)",
                                 "sleep = %d is out of range", def->sleep);
-  if (!finite_positive(def->sleep_speed))
+  if (!rule_holds(def->sleep_speed, ADEM_RULE_POSITIVE))
     return adem_error_range(err, NULL, "sleep_speed", def->sleep_speed,
                             ADEM_RULE_POSITIVE,
                             "the speed threshold (a fraction of U0) must be > 0 "
                             "and finite");
-  if (!finite_positive(def->sleep_force))
+  if (!rule_holds(def->sleep_force, ADEM_RULE_POSITIVE))
     return adem_error_range(err, NULL, "sleep_force", def->sleep_force,
                             ADEM_RULE_POSITIVE,
                             "the force threshold (a fraction of F_C) must be > 0 "
