@@ -30,14 +30,13 @@
  * range.  A Hertz pair (w = 0) or one pressed beyond half the table's range
  * goes one at a time (contact_slot.c); the rare events that need an
  * energy integral (a contact made or broken: adem_jkr_energy()) are done
- * lane by lane when the results are stored (lane_store(), through
- * world_slot_store(), the bookkeeping contact_slot.c uses too).
+ * lane by lane when the results are stored (lane_store()).
  */
 #include <math.h>
+#include <string.h>
 
 #include "adem/contact.h"
 #include "laws.h"
-#include "slot_store.h"
 #include "world_impl.h"
 
 /* The state of BLOCK contacts, one lane each (structure of arrays). */
@@ -225,32 +224,52 @@ static void stage_sum(block *k, int nb)
   }
 }
 
-/* Lane b's results into its slot: world_slot_store(), as for one contact
-   at a time, reading each result from lane b of its row. */
+/* Lane b's results into its slot: the bookkeeping of contact_slot.c's
+   eval_slot(). */
 static void lane_store(const block *k, int b, double dt, world_events *ev)
 {
-  slot_result r;
+  world_slot *s = k->slot[b];
   int c;
-  r.in_contact = k->in[b];
-  r.delta = &k->delta[b];
-  r.F_n = &k->F_n[b];
-  for (c = 0; c < 3; c++) {
-    r.delta_t[c] = &k->delta_t[c][b];
-    r.xi[c] = &k->xi[c][b];
-    r.F_i[c] = &k->F_i[c][b];
-    r.T_i[c] = &k->T_i[c][b];
-    r.T_j[c] = &k->T_j[c][b];
+  if (k->in[b]) {
+    if (!s->h.in_contact) {
+      s->diss[DISS_MAKE_BREAK] -= adem_jkr_energy(&s->pair, k->delta[b], 1);
+      ev->made++;
+    }
+    s->diss[DISS_DAMPING] += k->power[b] * dt;
+    /* Without a slip the losses are +0, and adding +0 to a sum that
+       started at +0 never changes it: skipped (2 % of lanes slip). */
+    if (k->slipped[b]) {
+      s->diss[DISS_SLIDING] += k->E_slip_s[b];
+      s->diss[DISS_ROLLING] += k->E_slip_r[b];
+      s->diss[DISS_TWISTING] += k->E_slip_t[b];
+    }
+    s->E_springs = k->E_spring_s[b] + k->E_spring_r[b] + k->E_spring_t[b];
+    ev->slips += (size_t)k->slipped[b];
+    for (c = 0; c < 3; c++) {
+      s->F_i[c] = k->F_i[c][b];
+      s->T_i[c] = k->T_i[c][b];
+      s->T_j[c] = k->T_j[c][b];
+      s->h.delta_t[c] = k->delta_t[c][b];
+      s->h.xi[c] = k->xi[c][b];
+    }
+    s->h.phi_t = k->phi_t[b];
+  } else {
+    if (s->h.in_contact) {
+      s->diss[DISS_MAKE_BREAK] += adem_jkr_energy(&s->pair, s->delta, 1) +
+                                  s->E_springs;
+      ev->broken++;
+    }
+    s->E_springs = 0;
+    memset(s->F_i, 0, sizeof s->F_i);
+    memset(s->T_i, 0, sizeof s->T_i);
+    memset(s->T_j, 0, sizeof s->T_j);
+    memset(s->h.delta_t, 0, sizeof s->h.delta_t);
+    memset(s->h.xi, 0, sizeof s->h.xi);
+    s->h.phi_t = 0;
   }
-  r.phi_t = &k->phi_t[b];
-  r.power = &k->power[b];
-  r.E_slip[0] = &k->E_slip_s[b];
-  r.E_slip[1] = &k->E_slip_r[b];
-  r.E_slip[2] = &k->E_slip_t[b];
-  r.E_spring[0] = &k->E_spring_s[b];
-  r.E_spring[1] = &k->E_spring_r[b];
-  r.E_spring[2] = &k->E_spring_t[b];
-  r.slipped = &k->slipped[b];
-  world_slot_store(k->slot[b], k->slot[b]->h.in_contact, &r, dt, ev);
+  s->h.in_contact = k->in[b];
+  s->delta = k->delta[b];
+  s->F_n = k->F_n[b];
 }
 
 /*

@@ -7,16 +7,17 @@
  * not take (Hertz pairs, deep overlaps); the gather step (integrate.c)
  * the wall contacts.  Both files call this one, and it calls neither.
  *
- * What a slot keeps of a step (forces, history, events, dissipation) is
- * world_slot_store() (slot_store.h), shared with the lanes of the blocked
- * loop.
+ * Dissipation bookkeeping (adem_world_energy): per slot, the dashpots'
+ * power times dt, the slip losses of the springs (law_slip_loss()), and
+ * the make-break loss: when a contact breaks, whatever it still stored,
+ * and when it snaps in at delta > 0, the attraction over [0, delta] it
+ * never exerted.
  */
 #include <string.h>
 
 #include "adem/contact.h"
 #include "contact_priv.h"
 #include "laws.h"
-#include "slot_store.h"
 #include "world_impl.h"
 
 /*
@@ -26,45 +27,44 @@
 static void eval_slot(const adem_world *w, world_slot *s,
                       const adem_contact_geom *g, double dt, world_events *ev)
 {
-  const int was = s->h.in_contact;
   adem_contact_force out;
-  slot_result r;
-  double power, F_n, E_slip[3], E_spring[3];
-  int slipped, c;
+  int was = s->h.in_contact;
+  double delta_before = s->delta, E_springs_before = s->E_springs;
 
-  /* The law updates the history in place, and the forces go straight into
-     the slot (zero out of contact): the store has only the scalars to
-     read. */
   adem_contact_eval(w->table, &s->pair, &w->def.model, g, dt, &s->h, &out);
+  s->delta = g->delta;
+  s->F_n = out.normal.F_n;
   memcpy(s->F_i, out.F_i, sizeof s->F_i);
   memcpy(s->T_i, out.T_i, sizeof s->T_i);
   memcpy(s->T_j, out.T_j, sizeof s->T_j);
-  power = s->h.in_contact
-              ? law_dashpot_power(out.normal.F_nd, out.normal.eta_n,
-                                  out.normal.a, vec3_dot(g->v_rel, g->n),
-                                  g->v_rel, vec3_dot(g->omega_rel, g->n))
-              : 0;
-  slipped = out.slide.slipped | out.roll.slipped | out.twist.slipped;
-  F_n = out.normal.F_n;
-  E_slip[0] = out.slide.E_slip;
-  E_slip[1] = out.roll.E_slip;
-  E_slip[2] = out.twist.E_slip;
-  E_spring[0] = out.slide.E_spring;
-  E_spring[1] = out.roll.E_spring;
-  E_spring[2] = out.twist.E_spring;
 
-  r.in_contact = s->h.in_contact;
-  r.delta = &g->delta;
-  r.F_n = &F_n;
-  r.power = &power;
-  r.slipped = &slipped;
-  for (c = 0; c < 3; c++) {
-    r.E_slip[c] = &E_slip[c];
-    r.E_spring[c] = &E_spring[c];
-    r.F_i[c] = r.T_i[c] = r.T_j[c] = r.delta_t[c] = r.xi[c] = NULL;
+  if (s->h.in_contact) {
+    const double v_n = vec3_dot(g->v_rel, g->n);
+    const double omega_T = vec3_dot(g->omega_rel, g->n);
+    s->diss[DISS_DAMPING] += law_dashpot_power(out.normal.F_nd, out.normal.eta_n,
+                                               out.normal.a, v_n, g->v_rel,
+                                               omega_T) * dt;
+    s->diss[DISS_SLIDING] += out.slide.E_slip;
+    s->diss[DISS_ROLLING] += out.roll.E_slip;
+    s->diss[DISS_TWISTING] += out.twist.E_slip;
+    s->E_springs = out.slide.E_spring + out.roll.E_spring + out.twist.E_spring;
+    if (!was) {
+      /* A discrete step snaps in at some delta >= 0, not at 0 exactly: the
+         attraction over [0, delta] was never felt.  That shortfall is part
+         of the make-break loss of the discrete model (U(delta) <= 0). */
+      s->diss[DISS_MAKE_BREAK] -= adem_jkr_energy(&s->pair, g->delta, 1);
+      ev->made++;
+    }
+    ev->slips += (size_t)(out.slide.slipped | out.roll.slipped | out.twist.slipped);
+  } else {
+    if (was) {
+      /* What the neck held when it last existed is lost with it. */
+      s->diss[DISS_MAKE_BREAK] += adem_jkr_energy(&s->pair, delta_before, 1) +
+                                  E_springs_before;
+      ev->broken++;
+    }
+    s->E_springs = 0;
   }
-  r.phi_t = NULL;
-  world_slot_store(s, was, &r, dt, ev);
 }
 
 void world_eval_pair(const adem_world *w, world_slot *s, const double d[3],
