@@ -22,7 +22,11 @@
 
 /*
  * Evaluates slot s for geometry g, updating its history, forces and
- * dissipation.  Adds the events it produced to *ev.
+ * dissipation.  Adds the events it produced to *ev.  The blocked loop
+ * keeps the same books for a lane in lane_store() (contact_block.c),
+ * written apart because a store shared by both paths costs the time step
+ * 0.4 % more instructions (bench/instructions.sh); the test `blocked`
+ * compares the two paths' energies and states bit for bit.
  */
 static void eval_slot(const adem_world *w, world_slot *s,
                       const adem_contact_geom *g, double dt, world_events *ev)
