@@ -8,6 +8,14 @@ adem_sources = files(
   'sleep.c', 'deposit.c',
   'packing.c',
   'version.c')
+# The commit the library is built from (adem_version_commit()), so that
+# every result names the source that made it.  Tags are left out (only
+# the abbreviated hash, '+' if the tree had uncommitted changes); the file
+# is rewritten only when that changes, so a build does not relink for it.
+adem_sources += vcs_tag(
+  command : ['git', '-C', meson.project_source_root(), 'describe', '--always',
+             '--dirty=+', '--abbrev=7', '--exclude=*'],
+  input : 'commit.c.in', output : 'commit.c', fallback : 'unknown')
 
 adem_private_inc = include_directories('.')
 # What the library's own sources see: the public headers and these.  Also

@@ -42,8 +42,8 @@ stdout_has "--help" "Usage: adem-collide" "--wall" "--speed V" \
 
 run --version
 expect "--version" 0
-if grep -qE '^adem-collide \(adem\) [0-9]+\.[0-9]+\.[0-9]+$' "$work/out"; then
-  pass "--version: 'adem-collide (adem) X.Y.Z'"
+if grep -qE '^adem-collide \(adem\) [0-9]+\.[0-9]+\.[0-9]+ \(commit ([0-9a-f]+\+?|unknown)\)$' "$work/out"; then
+  pass "--version: 'adem-collide (adem) X.Y.Z (commit C)'"
 else
   fail "--version: printed '$(cat "$work/out")'"
 fi

@@ -164,8 +164,8 @@ stdout_has "--help" "Usage: adem-deposit" "--config FILE" "--output FILE" \
 
 run --version
 expect "--version" 0
-if grep -qE '^adem-deposit \(adem\) [0-9]+\.[0-9]+\.[0-9]+$' "$work/out"; then
-  pass "--version: 'adem-deposit (adem) X.Y.Z'"
+if grep -qE '^adem-deposit \(adem\) [0-9]+\.[0-9]+\.[0-9]+ \(commit ([0-9a-f]+\+?|unknown)\)$' "$work/out"; then
+  pass "--version: 'adem-deposit (adem) X.Y.Z (commit C)'"
 else
   fail "--version: printed '$(cat "$work/out")'"
 fi
@@ -397,6 +397,11 @@ grep -qE '"rebound": "remove",' "$work/out" && pass "--json: the default rebound
 grep -qE '"packing": true,' "$work/out" && pass "--json: a run at rest is a packing" \
   || fail "--json: packing is not true: $(grep -E '"(end|packing)"' "$work/out" | tr '\n' ' ')"
 grep -qE '"N": 40,' "$work/out" && pass "--json: N = 40" || fail "--json: N is not 40"
+# the commit that made the result, in the JSON, as -V says it
+commit=$("$tool" -V | sed -n 's/.*(commit \(.*\))$/\1/p')
+grep -qF "\"adem_commit\": \"$commit\"," "$work/out" && [ -n "$commit" ] \
+  && pass "--json: adem_commit is the commit -V names ($commit)" \
+  || fail "--json: adem_commit is not '$commit': $(grep adem_commit "$work/out")"
 
 # restructure=none: the ballistic limit, placed without time steps.
 run -q --json N=300 restructure=none -o "$work/run/b.h5"

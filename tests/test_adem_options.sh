@@ -7,7 +7,7 @@
 #
 # For each tool: -h and --help print the same help (exit 0, nothing on
 # stderr) with the same -h and -V lines as every other tool; -V and
-# --version print "<tool> (adem) X.Y.Z"; a unique abbreviation (--vers)
+# --version print "<tool> (adem) X.Y.Z (commit C)"; a unique abbreviation (--vers)
 # is accepted; options are taken in order (--help before an unknown option
 # prints the help, after one is refused); and every refusal exits 2 with
 # exactly one line on stderr, in the tool's wording (adem-deposit names the
@@ -116,7 +116,7 @@ while read -r tool wording needs_arg shared; do
   for v in --version -V --vers; do
     run $v
     expect "$name $v" 0
-    if grep -qxE "$name \(adem\) [0-9]+\.[0-9]+\.[0-9]+" "$work/out" &&
+    if grep -qxE "$name \(adem\) [0-9]+\.[0-9]+\.[0-9]+ \(commit ([0-9a-f]+\+?|unknown)\)" "$work/out" &&
        [ "$(wc -l < "$work/out")" -eq 1 ] && [ ! -s "$work/err" ]; then
       pass "$name $v: '$(cat "$work/out")'"
     else

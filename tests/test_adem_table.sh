@@ -30,8 +30,8 @@ stdout_has "--help" "Usage: adem-table" "--output FILE" "--csv FILE" \
 
 run --version
 expect "--version" 0
-if grep -qE '^adem-table \(adem\) [0-9]+\.[0-9]+\.[0-9]+$' "$work/out"; then
-  pass "--version: 'adem-table (adem) X.Y.Z'"
+if grep -qE '^adem-table \(adem\) [0-9]+\.[0-9]+\.[0-9]+ \(commit ([0-9a-f]+\+?|unknown)\)$' "$work/out"; then
+  pass "--version: 'adem-table (adem) X.Y.Z (commit C)'"
 else
   fail "--version: printed '$(cat "$work/out")'"
 fi

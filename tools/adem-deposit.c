@@ -237,6 +237,8 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
   if (json) {
     fprintf(out, "{\n  \"adem_version\": ");
     json_string(out, adem_version());
+    fprintf(out, ",\n  \"adem_commit\": ");
+    json_string(out, adem_version_commit());
     fprintf(out, ",\n  \"output\": ");
     json_string(out, path);
     fprintf(out, ",\n");

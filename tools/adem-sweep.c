@@ -199,7 +199,8 @@ static void print_help(void)
     "                      Z, P_Z0 ... P_Z12 (the last is Z >= 12), phi_bed and\n"
     "                      Z_bed (the whole bed, not the slab), released,\n"
     "                      left, held, steps, time (simulated, s), wall_time (s),\n"
-    "                      adem_version, status (done, failed or pending)\n"
+    "                      adem_version, adem_commit (the commit of the adem that\n"
+    "                      ran the case), status (done, failed or pending)\n"
     "  aggregate.csv       one row per group and condition: the keys that vary,\n"
     "                      n_seeds, n_done, n_packing (runs at rest), n_measured\n"
     "                      (packings with a bulk slab), the mean and standard\n"
@@ -1177,11 +1178,12 @@ static const char *const result_columns[] = {
   "Ad", "end", "packing", "phi", "Z", "P_Z0", "P_Z1", "P_Z2", "P_Z3", "P_Z4", "P_Z5",
   "P_Z6", "P_Z7", "P_Z8", "P_Z9", "P_Z10", "P_Z11", "P_Z12", "phi_bed", "Z_bed",
   "released", "left",
-  "held", "steps", "time", "wall_time", "adem_version", "status"
+  "held", "steps", "time", "wall_time", "adem_version", "adem_commit", "status"
 };
 #define N_RESULT_COLUMNS (sizeof result_columns / sizeof result_columns[0])
 static const char *const summary_text_columns[] = { "case", "group", "end",
-                                                    "adem_version", "status", NULL };
+                                                    "adem_version", "adem_commit",
+                                                    "status", NULL };
 
 /*
  * The summary: case, group, every key of the resolved configuration but

@@ -436,7 +436,8 @@ void cli_print_option_help(const cli_option_table *table, int code)
 
 void cli_print_version(void)
 {
-  printf("%s (adem) %s\n", program, adem_version());
+  printf("%s (adem) %s (commit %s)\n", program, adem_version(),
+         adem_version_commit());
 }
 
 int cli_check_distinct_files(const struct option *long_options,

@@ -63,6 +63,7 @@ static int write_root(hid_t file, const result_contents *c)
   adem_deposit_progress p = adem_deposit_get_progress(c->dep);
   return h5out_attr_text(file, RESULT_ATTR_CREATOR, RESULT_CREATOR) ||
          h5out_attr_text(file, RESULT_ATTR_VERSION, adem_version()) ||
+         h5out_attr_text(file, RESULT_ATTR_COMMIT, adem_version_commit()) ||
          h5out_attr_text(file, RESULT_ATTR_CONFIGURATION, c->configuration) ||
          h5out_attr_text(file, "end", adem_deposit_end_name(p.end)) ||
          h5out_attr_u64(file, "packing", (unsigned long long)

@@ -7,8 +7,10 @@
  * The file:
  *
  *   /                      attributes creator ("adem-deposit"),
- *                          adem_version, configuration (the run's
- *                          'key = value' lines), and the run's summary:
+ *                          adem_version, adem_commit (the git commit of
+ *                          the source, adem_version_commit()),
+ *                          configuration (the run's 'key = value'
+ *                          lines), and the run's summary:
  *                          end, packing, rebound, restructure, phi_bed,
  *                          Z_bed, released, left, reflected, held,
  *                          in_flight, time, steps, dt, seed, threads,
@@ -54,6 +56,7 @@
 /* Root attributes. */
 #define RESULT_ATTR_CREATOR       "creator"
 #define RESULT_ATTR_VERSION       "adem_version"
+#define RESULT_ATTR_COMMIT        "adem_commit"   /* adem_version_commit() */
 #define RESULT_ATTR_CONFIGURATION "configuration"
 
 /* Groups, and the datasets in them (names within the group). */
