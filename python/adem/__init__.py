@@ -47,13 +47,20 @@ def library_version():
     return _c.adem_version().decode()
 
 
+def library_commit():
+    """The git commit of the source the loaded libadem was built from, e.g.
+    "231baee" ("+" appended for uncommitted changes, "unknown" outside a
+    checkout; adem_version_commit())."""
+    return _c.adem_version_commit().decode()
+
+
 def strerror(status):
     """The library's short description of a status code (adem_strerror)."""
     return _c.adem_strerror(int(status)).decode()
 
 
 __all__ = (["AdemError", "LibraryNotFoundError", "library_path",
-            "library_version", "strerror", "Material", "Model", "WorldDef",
-            "DepositDef", "OK", "EINVAL", "EDOM", "ENOMEM", "EIO", "EFORMAT",
+            "library_version", "library_commit", "strerror", "Material",
+            "Model", "WorldDef", "DepositDef", "OK", "EINVAL", "EDOM", "ENOMEM", "EIO", "EFORMAT",
             "EUNSTABLE"]
            + laws.__all__ + collisions.__all__ + _deposit_module.__all__)

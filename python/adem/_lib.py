@@ -390,6 +390,7 @@ _PROTOTYPES = [
     # error.h, version.h
     ("adem_strerror", c_char_p, c_int),
     ("adem_version", c_char_p),
+    ("adem_version_commit", c_char_p),
     # params.h
     ("adem_material_default", adem_material),
     ("adem_model_default", adem_model),

@@ -3,6 +3,7 @@ values the C tests use (tests/test_jkr.c, test_friction.c,
 test_rolling.c, test_params.c; doc/model.md §1-5)."""
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -393,6 +394,7 @@ def test_table():
 
 def test_version_and_strerror():
     assert adem.library_version() == adem.__version__
+    assert re.fullmatch(r"[0-9a-f]{7,}\+?|unknown", adem.library_commit())
     assert adem.strerror(adem.EINVAL) == "invalid parameter"
     assert adem.strerror(99) == "unknown status"
 
