@@ -32,6 +32,11 @@
 #define M_PI 3.14159265358979323846
 #endif
 
+double adem_world_default_skin(const adem_world_def *def)
+{
+  return (def->sleep ? 0.2 : 0.1) * def->r_max;   /* [decided here] */
+}
+
 adem_world_def adem_world_def_default(void)
 {
   adem_world_def d;
@@ -168,7 +173,7 @@ adem_status adem_world_def_validate(const adem_world_def *def, adem_error *err)
      reach of a pair (cells.h): two r_max spheres, their neck, the skin. */
   {
     adem_pair widest;
-    double skin = def->skin > 0 ? def->skin : 0.1 * def->r_max, least;
+    double skin = def->skin > 0 ? def->skin : adem_world_default_skin(def), least;
     if ((status = adem_jkr_pair(def->r_max, &def->material, def->r_max,
                                 &def->material, def->model.w, &widest, err)))
       return status;
@@ -252,7 +257,7 @@ adem_world *adem_world_alloc(const adem_world_def *def, adem_error *err)
     return NULL;
   }
   if (w->def.skin == 0)
-    w->def.skin = 0.1 * def->r_max;   /* [decided here] */
+    w->def.skin = adem_world_default_skin(def);
 
   w->table = adem_jkr_table_alloc(ADEM_JKR_TABLE_DEFAULT_N,
                                   ADEM_JKR_TABLE_DEFAULT_D_MAX, err);

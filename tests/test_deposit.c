@@ -619,6 +619,55 @@ START_TEST(test_sleep_and_wake)
 END_TEST
 
 /*
+ * The default skin (adem_world_default_skin): 0.1 r_max, 0.2 r_max with
+ * sleeping; and the skin changes no result: a small bed deposited with
+ * sleeping at the default skin and at 0.1 r_max ends with the same
+ * positions and velocities, to the bit, after different numbers of
+ * pair-list rebuilds.
+ */
+START_TEST(test_default_skin_changes_no_result)
+{
+  adem_world_def wd;
+  adem_deposit_def d;
+  adem_deposit *dep[2];
+  adem_error err;
+  size_t rebuilds[2], k, c;
+  int run;
+  small_case(&wd, &d);
+  ck_assert(adem_world_default_skin(&wd) == 0.1 * wd.r_max);
+  wd.sleep = 1;
+  ck_assert(adem_world_default_skin(&wd) == 0.2 * wd.r_max);
+  wd.threads = 1;
+  d.N = 60;
+  d.H = 25e-6;
+  d.seed = 5;
+  for (run = 0; run < 2; run++) {
+    wd.skin = run == 0 ? 0 : 0.1 * wd.r_max;
+    dep[run] = adem_deposit_alloc(&wd, &d, &err);
+    ck_assert_msg(dep[run] != NULL, "%s", err.message);
+    run_to_end(dep[run]);
+    rebuilds[run] = adem_world_get_stats(adem_deposit_world(dep[run])).rebuilds;
+  }
+  ck_assert(adem_world_get_def(adem_deposit_world(dep[0]))->skin == 0.2 * wd.r_max);
+  ck_assert_uint_lt(rebuilds[0], rebuilds[1]);
+  {
+    adem_world_view a = adem_world_get_view(adem_deposit_world(dep[0]));
+    adem_world_view b = adem_world_get_view(adem_deposit_world(dep[1]));
+    ck_assert_uint_eq(a.n, b.n);
+    ck_assert_uint_eq(adem_world_steps(adem_deposit_world(dep[0])),
+                      adem_world_steps(adem_deposit_world(dep[1])));
+    for (k = 0; k < a.n; k++)
+      for (c = 0; c < 3; c++) {
+        ck_assert(a.x[c][k] == b.x[c][k]);
+        ck_assert(a.v[c][k] == b.v[c][k]);
+      }
+  }
+  adem_deposit_free(dep[0]);
+  adem_deposit_free(dep[1]);
+}
+END_TEST
+
+/*
  * restructure = none (the ballistic-deposition limit): every sphere is
  * fixed where its vertical fall first meets the substrate or an earlier
  * sphere.  Checked as properties of the result, sphere by sphere in the
@@ -754,6 +803,7 @@ static Suite *deposit_suite(void)
   tcase_add_test(runs, test_small_deposition);
   tcase_add_test(runs, test_reproducible_and_thread_independent);
   tcase_add_test(runs, test_sleep_and_wake);
+  tcase_add_test(runs, test_default_skin_changes_no_result);
   tcase_add_test(runs, test_non_adhesive_reaches_rest);
   suite_add_tcase(s, tc);
   suite_add_tcase(s, runs);

@@ -83,7 +83,7 @@ static const key_def keys[] = {
   { "sleep_force", T_DOUBLE, F(world.sleep_force), "", "a sleeping sphere wakes when its force changes by this fraction of the pull-off force F_C, or its torque by this times F_C r_p (0.05)", NULL },
   { "sleep_window", T_DOUBLE, F(world.sleep_window), "", "quiet time before a sphere sleeps, in contact times T (20)", NULL },
   { "seed", T_ULONG, F(deposit.seed), "", "seed of the random generator (1)", NULL },
-  { "skin", T_DOUBLE, F(world.skin), "m", "Verlet skin of the pair list; 0: 0.1 r_p", NULL },
+  { "skin", T_DOUBLE, F(world.skin), "m", "Verlet skin of the pair list; 0: 0.1 r_p, 0.2 r_p with sleep=1 (the skin changes no result, only the cost)", NULL },
   { "threads", T_INT, F(world.threads), "", "OpenMP threads; 0: OpenMP's default; results do not depend on it", NULL },
   /* the output */
   { "output", T_STRING, F(output), "", "HDF5 result file (an XDMF sidecar is written beside it)", NULL },
@@ -372,8 +372,8 @@ int config_resolve(run_config *cfg)
     memcpy(cfg->checkpoint, cfg->output, len);
     strcpy(cfg->checkpoint + len, ".ckpt.h5");
   }
-  if (cfg->world.skin == 0)
-    cfg->world.skin = 0.1 * r_p;         /* the world's default, made explicit */
+  if (cfg->world.skin == 0)             /* the world's default, made explicit */
+    cfg->world.skin = adem_world_default_skin(&cfg->world);
   /* The contact time sets the time step.  For values at the edge of double
      precision (r_p = 1e-300, rho = 1e-300, E = 1e300, ...) it underflows
      to 0 or becomes NaN, and no dt resolves it; say so here, naming the

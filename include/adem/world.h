@@ -72,7 +72,8 @@ typedef struct adem_world_def {
                                doc/model.md §7 (adem_integrate_dt_default()).
                                Default 0 */
   double skin;              /* Verlet skin of the pair list, m, > 0; 0 means
-                               0.1 r_max [decided here]. Default 0 */
+                               the default, adem_world_default_skin().
+                               Default 0 */
   int unchecked_dt;         /* 1: accept a dt that cannot resolve a contact.
                                Only for provoking the instability guard in
                                tests; never for results. Default 0 */
@@ -102,6 +103,16 @@ typedef struct adem_world_def {
 /* [/doc:world-def] */
 
 ADEM_API adem_world_def adem_world_def_default(void);
+
+/*
+ * The skin that skin = 0 stands for [decided here]: 0.1 r_max, or 0.2 r_max
+ * with sleeping.  The skin changes only how often the pair list is rebuilt,
+ * never a result (a listed pair out of contact exerts nothing).  Exact
+ * stepping evaluates every listed pair each step, so a thin skin pays;
+ * with sleeping only the pairs of awake spheres are evaluated, while the
+ * spheres in flight trigger the rebuilds, so a wider one does.
+ */
+ADEM_API double adem_world_default_skin(const adem_world_def *def);
 
 /*
  * Checks every field (materials and model included) and that the time
