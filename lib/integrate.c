@@ -458,10 +458,34 @@ ADEM_HOT static adem_status step_sleeping(adem_world *w, double dt, adem_error *
   w->stats.made += ev.made;
   w->stats.broken += ev.broken;
   w->stats.slips += ev.slips;
+  w->stepped += (double)w->n_awake;
   world_sleep_update(w);
   return ADEM_OK;
 }
 /* [/doc:step-sleeping] */
+
+/* n_steps steps of every particle (def.sleep = 0), on the threads asked
+   for. */
+static adem_status run_exact(adem_world *w, size_t n_steps, adem_error *err)
+{
+  const double dt = w->def.dt;
+  adem_status status;
+  size_t step;
+#ifdef _OPENMP
+  if (n_steps > 0 && run_threads(w) > 1)
+    return run_threaded(w, n_steps, run_threads(w), err);
+#endif
+  /* [doc:step-loop] */
+  for (step = 0; step < n_steps; step++) {
+    kick_drift(w, dt);                    /* steps 1, 2 */
+    if ((status = compute_forces(w, dt, 1, err)))   /* steps 3-6 */
+      return status;
+    w->steps++;
+    w->time = (double)w->steps * dt;
+  }
+  /* [/doc:step-loop] */
+  return adem_error_clear(err);
+}
 
 adem_status adem_integrate_run(adem_world *world, size_t n_steps, adem_error *err)
 {
@@ -490,18 +514,10 @@ adem_status adem_integrate_run(adem_world *world, size_t n_steps, adem_error *er
     }
     return adem_error_clear(err);
   }
-#ifdef _OPENMP
-  if (n_steps > 0 && run_threads(w) > 1)
-    return run_threaded(w, n_steps, run_threads(w), err);
-#endif
-  /* [doc:step-loop] */
-  for (step = 0; step < n_steps; step++) {
-    kick_drift(w, dt);                    /* steps 1, 2 */
-    if ((status = compute_forces(w, dt, 1, err)))   /* steps 3-6 */
-      return status;
-    w->steps++;
-    w->time = (double)w->steps * dt;
+  {
+    size_t first = w->steps;
+    status = run_exact(w, n_steps, err);
+    w->stepped += (double)(w->steps - first) * (double)w->n;
+    return status;
   }
-  /* [/doc:step-loop] */
-  return adem_error_clear(err);
 }

@@ -808,6 +808,7 @@ adem_world_energy adem_world_get_energy(const adem_world *world)
 
 size_t adem_world_asleep(const adem_world *world) { return world->n_asleep; }
 size_t adem_world_wakeups(const adem_world *world) { return world->wakeups; }
+double adem_world_particle_steps(const adem_world *world) { return world->stepped; }
 
 int adem_world_is_asleep(const adem_world *world, size_t i)
 {

@@ -87,6 +87,8 @@ struct adem_world {
                                   pairs are recomputed when asked) */
   double diss_retired[DISS_KINDS]; /* dissipation of slots that left the list */
   double removed;              /* energy of contacts dropped by set_particle */
+  double stepped;              /* particle-steps integrated by this copy of
+                                  the world (not checkpointed) */
 
   /* Sleeping (sleep.c), with def.sleep = 1. */
   world_sleep *sleep;          /* n of them */

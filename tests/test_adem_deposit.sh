@@ -391,7 +391,7 @@ json_ok() {
   done
 }
 json_ok "$work/out" N Ad dt steps end packing rebound released left held in_flight reflected \
-  rereleased phi Z contacts output
+  rereleased phi Z contacts particle_steps moved_per_step output
 grep -qE '"rebound": "remove",' "$work/out" && pass "--json: the default rebound rule is remove" \
   || fail "--json: rebound is not remove"
 grep -qE '"packing": true,' "$work/out" && pass "--json: a run at rest is a packing" \

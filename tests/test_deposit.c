@@ -574,7 +574,7 @@ START_TEST(test_sleep_and_wake)
   adem_world_view view;
   adem_error err;
   size_t n, k, top = 0, asleep, wakeups;
-  double *z0, x[3], v[3] = { 0, 0, -0.5 };
+  double *z0, x[3], v[3] = { 0, 0, -0.5 }, moved;
   small_case(&wd, &d);
   wd.threads = 1;
   wd.sleep = 1;
@@ -598,7 +598,14 @@ START_TEST(test_sleep_and_wake)
       top = k;
   }
   ck_assert(adem_world_is_asleep(w, top));
+  moved = adem_world_particle_steps(w);
+  wakeups = adem_world_wakeups(w);
   ck_assert_int_eq(adem_integrate_run(w, 200, &err), ADEM_OK);
+  /* the bed at rest: nobody woke or fell asleep, and only the awake
+     spheres were moved (particle-steps count them) */
+  ck_assert_uint_eq(adem_world_wakeups(w), wakeups);
+  ck_assert_uint_eq(adem_world_asleep(w), asleep);
+  ck_assert(adem_world_particle_steps(w) - moved == 200.0 * (double)(n - asleep));
   view = adem_world_get_view(w);
   for (k = 0; k < n; k++)
     if (adem_world_is_asleep(w, k))

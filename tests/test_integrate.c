@@ -219,7 +219,10 @@ START_TEST(test_momentum_gas)
   w = adem_world_alloc(&d, NULL);
   add_gas(w, rng, 5, 4, 2.3 * r_p, 2 * r_p, 2.0);
   adem_world_momentum(w, p0);
+  ck_assert(adem_world_particle_steps(w) == 0);
   ck_assert_int_eq(adem_integrate_run(w, 3000, NULL), ADEM_OK);
+  /* exact stepping moves every particle in every step */
+  ck_assert(adem_world_particle_steps(w) == 3000.0 * (double)adem_world_get_view(w).n);
   adem_world_momentum(w, p1);
   view = adem_world_get_view(w);
   for (i = 0; i < view.n; i++)

@@ -223,8 +223,8 @@ static int take_snapshot(snapshots *s, const adem_world *w)
 /* ---------------------------------------------------------------- */
 
 static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *dep,
-                          const analysis *a, double wall_time, double psteps,
-                          const char *path, int json)
+                          const analysis *a, double wall_time, size_t steps_done,
+                          double psteps, const char *path, int json)
 {
   const adem_world *w = adem_deposit_world_const(dep);
   adem_deposit_progress p = adem_deposit_get_progress(dep);
@@ -232,6 +232,9 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
   double Ad = adem_deposit_adhesion_number(&cfg->world, &cfg->deposit);
   /* A resumed run that had already ended has taken no steps here. */
   double rate = wall_time > 0 ? psteps / wall_time : 0;
+  /* the spheres stepped in a step, on average over the steps this process
+     ran (all in the box with exact stepping, the awake ones with sleeping) */
+  double moved = steps_done > 0 ? psteps / (double)steps_done : 0;
   int threads = adem_world_get_threads(w);
   size_t k;
   if (json) {
@@ -286,8 +289,9 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
     fprintf(out, "  \"sleep\": %d,\n  \"asleep\": %lu,\n  \"wakeups\": %lu,\n",
             cfg->world.sleep, (unsigned long)adem_world_asleep(w),
             (unsigned long)adem_world_wakeups(w));
-    fprintf(out, "  \"wall_time\": %.3f,\n  \"particle_steps_per_second\": %.4g,\n",
-            wall_time, rate);
+    fprintf(out, "  \"wall_time\": %.3f,\n  \"particle_steps\": %.6g,\n"
+                 "  \"moved_per_step\": %.6g,\n  \"particle_steps_per_second\": %.4g,\n",
+            wall_time, psteps, moved, rate);
     fprintf(out, "  \"threads\": %d\n}\n", threads);
     return;
   }
@@ -332,6 +336,8 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
   if (cfg->world.sleep)
     fprintf(out, "  sleeping                    %lu asleep at the end, %lu wake-ups\n",
             (unsigned long)adem_world_asleep(w), (unsigned long)adem_world_wakeups(w));
+  fprintf(out, "  particle-steps              %.4g (%.4g spheres moved per step)\n",
+          psteps, moved);
   fprintf(out, "  release height z_in         %.4g m (moved up %lu times)\n", p.z_in,
           (unsigned long)p.z_in_moves);
   fprintf(out, "  wall time                   %.1f s, %.3g particle-steps/s, %d thread(s)\n",
@@ -372,7 +378,8 @@ int main(int argc, char **argv)
   adem_error err;
   analysis a;
   snapshots snaps = { NULL, 0, 0 };
-  double t0, last_print = 0, last_checkpoint, psteps = 0, wall_time;
+  double t0, last_print = 0, last_checkpoint, wall_time;
+  size_t first_step;
   int status, progress;
   const char *good = NULL;     /* the last checkpoint known complete */
   size_t good_step = 0;
@@ -437,6 +444,7 @@ int main(int argc, char **argv)
   signal(SIGXFSZ, SIG_IGN);
   progress = !o.quiet && isatty(STDERR_FILENO);
   t0 = last_checkpoint = wall_clock();
+  first_step = adem_world_steps(adem_deposit_world(dep));
   while (adem_deposit_get_progress(dep).end == ADEM_DEPOSIT_RUNNING) {
     adem_world *w = adem_deposit_world(dep);
     /* Small slices keep the loop responsive to signals and the progress line. */
@@ -464,7 +472,6 @@ int main(int argc, char **argv)
       }
       return finish(dep, &snaps, CLI_EXIT_FAILURE);
     }
-    psteps += (double)(adem_world_steps(w) - before) * (double)adem_world_get_view(w).n;
     if (cfg.snapshot_every > 0 && adem_world_steps(w) % cfg.snapshot_every == 0 &&
         take_snapshot(&snaps, w)) {
       cli_error("out of memory keeping snapshots");
@@ -532,7 +539,9 @@ int main(int argc, char **argv)
     if (status == 0) {
       /* The result is complete: the checkpoint has served its purpose. */
       remove(cfg.checkpoint);
-      print_summary(stdout, &cfg, dep, &a, wall_time, psteps, cfg.output, o.json);
+      print_summary(stdout, &cfg, dep, &a, wall_time,
+                    adem_world_steps(adem_deposit_world(dep)) - first_step,
+                    adem_world_particle_steps(adem_deposit_world(dep)), cfg.output, o.json);
       if (!adem_deposit_end_is_packing(adem_deposit_get_progress(dep).end))
         cli_error("warning: the run stopped at its time limit (%g s) with the bed "
                   "still moving: '%s' holds no packing (packing = 0); raise "

@@ -284,6 +284,15 @@ ADEM_API adem_world_energy adem_world_get_energy(const adem_world *world);
 ADEM_API size_t adem_world_asleep(const adem_world *world);
 ADEM_API size_t adem_world_wakeups(const adem_world *world);
 
+/*
+ * Particle-steps integrated: the sum over the steps run of the particles
+ * moved in each (all of them with exact stepping, the awake ones with
+ * sleeping), since this world was allocated or loaded from a checkpoint
+ * (it is not part of the state).  The cost of a run in a unit that does
+ * not depend on the machine.
+ */
+ADEM_API double adem_world_particle_steps(const adem_world *world);
+
 /* 1 if particle i (< n) is asleep, else 0. */
 ADEM_API int adem_world_is_asleep(const adem_world *world, size_t i);
 
