@@ -15,7 +15,13 @@
  * the tiled bed starts with slightly fewer contacts and settles in its
  * first steps; that is why it runs SETTLE steps before timing.
  *
- * Usage: bench_steps RESULT.h5 K [STEPS [THREADS]]
+ * ORDER (default "tiles") is the order in which the spheres are added, and
+ * so their storage order: "tiles" adds tile after tile, each in the
+ * original's order (the order of release: random in x and y); "morton"
+ * sorts all of them along a Morton (Z-order) curve through cells of side
+ * 2.3 r, so that spheres close in space are close in memory.
+ *
+ * Usage: bench_steps RESULT.h5 K [STEPS [THREADS [ORDER]]]
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -29,6 +35,33 @@
 #include <adem/adem.h>
 
 #define SETTLE 2000
+
+/* The Morton key of the cell of side h holding (x, y, z >= 0): the bits
+   of the three cell indices interleaved, 21 bits each. */
+static unsigned long long morton_key(const double p[3], double h)
+{
+  unsigned long long key = 0, cell[3];
+  int bit, c;
+  for (c = 0; c < 3; c++)
+    cell[c] = (unsigned long long)(p[c] > 0 ? p[c] / h : 0);
+  for (bit = 0; bit < 21; bit++)
+    for (c = 0; c < 3; c++)
+      key |= ((cell[c] >> bit) & 1ULL) << (3 * bit + c);
+  return key;
+}
+
+typedef struct {
+  unsigned long long key;
+  size_t index;   /* into the tiled positions */
+} keyed;
+
+static int compare_keyed(const void *a, const void *b)
+{
+  const keyed *p = a, *q = b;
+  if (p->key != q->key)
+    return (p->key > q->key) - (p->key < q->key);
+  return (p->index > q->index) - (p->index < q->index);
+}
 
 static double wall_clock(void)
 {
@@ -104,19 +137,24 @@ int main(int argc, char **argv)
   hid_t file;
   size_t n = 0, n_r = 0, k, a, b, steps;
   double *x, *r, L, t0, t1;
-  int K, threads;
+  int K, threads, morton;
   adem_world_def def = adem_world_def_default();
   adem_world *w;
   adem_error err;
   adem_world_stats stats;
 
   if (argc < 3) {
-    fprintf(stderr, "usage: %s RESULT.h5 K [STEPS [THREADS]]\n", argv[0]);
+    fprintf(stderr, "usage: %s RESULT.h5 K [STEPS [THREADS [tiles|morton]]]\n", argv[0]);
     return 2;
   }
   K = atoi(argv[2]);
   steps = argc > 3 ? (size_t)atol(argv[3]) : 2000;
   threads = argc > 4 ? atoi(argv[4]) : 1;
+  morton = argc > 5 && strcmp(argv[5], "morton") == 0;
+  if (argc > 5 && !morton && strcmp(argv[5], "tiles") != 0) {
+    fprintf(stderr, "%s: ORDER = '%s': must be 'tiles' or 'morton'\n", argv[0], argv[5]);
+    return 2;
+  }
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
   file = H5Fopen(argv[1], H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0) {
@@ -141,18 +179,36 @@ int main(int argc, char **argv)
     fprintf(stderr, "%s: %s\n", argv[0], err.message);
     return 1;
   }
-  for (a = 0; a < (size_t)K; a++)
-    for (b = 0; b < (size_t)K; b++)
-      for (k = 0; k < n; k++) {
-        double p[3], v[3] = { 0, 0, 0 };
-        p[0] = x[3 * k] + (double)a * L;
-        p[1] = x[3 * k + 1] + (double)b * L;
-        p[2] = x[3 * k + 2];
-        if (adem_world_add(w, p, v, NULL, r[k], &err)) {
-          fprintf(stderr, "%s: %s\n", argv[0], err.message);
-          return 1;
+  {
+    size_t total = (size_t)K * (size_t)K * n, q = 0;
+    double *all = malloc(3 * total * sizeof *all);
+    keyed *order = malloc(total * sizeof *order);
+    if (all == NULL || order == NULL) {
+      fprintf(stderr, "%s: out of memory\n", argv[0]);
+      return 1;
+    }
+    for (a = 0; a < (size_t)K; a++)
+      for (b = 0; b < (size_t)K; b++)
+        for (k = 0; k < n; k++, q++) {
+          all[3 * q] = x[3 * k] + (double)a * L;
+          all[3 * q + 1] = x[3 * k + 1] + (double)b * L;
+          all[3 * q + 2] = x[3 * k + 2];
+          order[q].index = q;
+          order[q].key = morton ? morton_key(all + 3 * q, 2.3 * r[0]) : 0;
         }
+    if (morton)
+      qsort(order, total, sizeof *order, compare_keyed);
+    for (q = 0; q < total; q++) {
+      double v[3] = { 0, 0, 0 };
+      size_t t = order[q].index;
+      if (adem_world_add(w, all + 3 * t, v, NULL, r[t % n], &err)) {
+        fprintf(stderr, "%s: %s\n", argv[0], err.message);
+        return 1;
       }
+    }
+    free(all);
+    free(order);
+  }
   if (adem_integrate_run(w, SETTLE, &err)) {
     fprintf(stderr, "%s: %s\n", argv[0], err.message);
     return 1;
