@@ -13,11 +13,15 @@
 #   SEEDS=2 JOBS=2 bench/rebound_rules.sh
 #   RULES="remove lid" bench/rebound_rules.sh    # some rules only
 #   CASES="w0.1_r1_U10 w30_r50_U10" bench/rebound_rules.sh   # some cases only
+#   LIMIT=default OUT=bench/results/rebound_rules_default_limit \
+#     CASES=w0.1_r1_U1 RULES=remove bench/rebound_rules.sh    # adem's own time limit
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 OUT=${OUT:-bench/results/rebound_rules}
 SEEDS=${SEEDS:-2}
 RULES=${RULES:-remove lid rerelease}
+LIMIT=${LIMIT:-short}   # short: 8 ms / 0.1 s for remove and lid; default: adem's
+case $LIMIT in short|default) ;; *) echo "LIMIT = '$LIMIT': must be 'short' or 'default'" >&2; exit 2 ;; esac
 mkdir -p "$OUT"
 
 cases=()
@@ -37,7 +41,7 @@ for seed in $(seq 1 "$SEEDS"); do
   for c in "${cases[@]}"; do
     for rule in $RULES; do
       name=${c%%:*} args=${c#*:} limit=""
-      if [ "$rule" != rerelease ]; then
+      if [ "$rule" != rerelease ] && [ "$LIMIT" = short ]; then
         case $name in *_r50_*) limit="time_limit=0.1" ;; *) limit="time_limit=8e-3" ;; esac
       fi
       specs+=("${name}_${rule}_s${seed}:${args} rebound=${rule} seed=${seed} ${limit}")
