@@ -8,7 +8,11 @@ whether it is within two combined standard errors and within the
 tolerances 0.005 (phi) and 0.05 (Z); and the same for each P(Z = k).
 Only runs that came to rest are used.  Also writes the table as CSV.
 
-    bench/sleep_equivalence_table.py SWEEP_DIR/summary.csv OUT.csv
+    bench/sleep_equivalence_table.py SWEEP_DIR/summary.csv [MORE/summary.csv ...] OUT.csv
+
+Several summaries (for example more seeds of some conditions, from a
+second sweep) are pooled; a (group, condition, seed) found twice is an
+error.
 
 Needs python3 only.
 """
@@ -28,10 +32,18 @@ def mean_se(v):
 
 
 def main(argv):
-    if len(argv) != 3:
+    if len(argv) < 3:
         raise SystemExit(__doc__)
-    rows = [r for r in csv.DictReader(open(argv[1]))
-            if r["status"] == "done" and r["packing"] == "1"]
+    rows, seen = [], set()
+    for path in argv[1:-1]:
+        for r in csv.DictReader(open(path)):
+            key = (r["group"], float(r["U0"]), r["seed"])
+            if key in seen:
+                raise SystemExit("%s: group %s, U0 = %s, seed %s is in an earlier summary"
+                                 % (path, r["group"], r["U0"], r["seed"]))
+            seen.add(key)
+            if r["status"] == "done" and r["packing"] == "1":
+                rows.append(r)
     conditions = sorted({float(r["U0"]) for r in rows})
     qty = ["phi", "Z"] + ["P_Z%d" % k for k in range(7)]
     out = []
@@ -54,7 +66,7 @@ def main(argv):
             print("%-6g %-6s %.4f +- %.4f (%d)  %.4f +- %.4f (%d)  %+.4f  %.4f  %s"
                   % (U0, q, me, se, ne, ms, ss, ns, diff, two_se, verdict))
             out.append([U0, q, ne, me, se, ns, ms, ss, diff, two_se, verdict])
-    with open(argv[2], "w", newline="") as f:
+    with open(argv[-1], "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["U0", "quantity", "n_exact", "exact_mean", "exact_se", "n_sleep",
                     "sleep_mean", "sleep_se", "difference", "two_combined_se",
