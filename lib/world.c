@@ -376,19 +376,36 @@ static double wrap(double x, double L)
   return y < L ? y : 0.0;   /* floor() round-off can give exactly L */
 }
 
+/* Component c of vector name (x, v or omega) is not finite. */
+static adem_status not_finite(adem_error *err, const char *name, int c, double value)
+{
+  char field[16];
+  snprintf(field, sizeof field, "%s[%d]", name, c);
+  return adem_error_set_field(err, field, ADEM_RULE_FINITE,
+                              "a particle's position, velocity and spin must be finite",
+                              "%s = %g is not finite", field, value);
+}
+
 static adem_status check_state(const adem_world *w, const double x[3],
                                const double v[3], const double omega[3],
                                adem_error *err)
 {
   int c;
-  for (c = 0; c < 3; c++)
-    if (!isfinite(x[c]) || !isfinite(v[c]) || (omega && !isfinite(omega[c])))
-      return adem_error_set(err, ADEM_EINVAL, "particle state is not finite: "
-                            "x = (%g, %g, %g), v = (%g, %g, %g)", x[0], x[1],
-                            x[2], v[0], v[1], v[2]);
-  if (w->def.wall && x[2] < w->def.z_wall)
-    return adem_error_set(err, ADEM_EINVAL, "particle z = %g m is below the "
-                          "wall at z_wall = %g m", x[2], w->def.z_wall);
+  for (c = 0; c < 3; c++) {
+    if (!isfinite(x[c]))
+      return not_finite(err, "x", c, x[c]);
+    if (!isfinite(v[c]))
+      return not_finite(err, "v", c, v[c]);
+    if (omega && !isfinite(omega[c]))
+      return not_finite(err, "omega", c, omega[c]);
+  }
+  if (w->def.wall && !(x[2] >= w->def.z_wall)) {
+    char allowed[ADEM_ERROR_ALLOWED_SIZE];
+    snprintf(allowed, sizeof allowed, "a centre must lie at z >= z_wall = %g m",
+             w->def.z_wall);
+    return adem_error_set_field(err, "x[2]", ADEM_RULE_RANGE, allowed,
+                                "x[2] = %g m is below the wall", x[2]);
+  }
   return ADEM_OK;
 }
 
@@ -419,9 +436,9 @@ adem_status adem_world_add(adem_world *world, const double x[3],
   world_slot *s;
 
   if (!(r >= w->def.r_min && r <= w->def.r_max))
-    return adem_error_set(err, ADEM_EINVAL, "radius r = %g m is out of range: "
-                          "it must lie in [r_min, r_max] = [%g, %g] m",
-                          r, w->def.r_min, w->def.r_max);
+    return adem_error_range(err, NULL, "r", r, ADEM_RULE_RANGE, "the radius (m) "
+                            "must lie in [r_min, r_max] = [%g, %g]",
+                            w->def.r_min, w->def.r_max);
   if ((status = check_state(w, x, v, omega, err)))
     return status;
   if (reserve_particles(w, i + 1, 0))
@@ -461,11 +478,13 @@ static void drop_contact(adem_world *w, world_slot *s)
 
 static adem_status check_index(const adem_world *w, size_t i, adem_error *err)
 {
+  char allowed[ADEM_ERROR_ALLOWED_SIZE];
   if (i < w->n)
     return ADEM_OK;
-  return adem_error_set(err, ADEM_EINVAL, "particle index %lu is out of range: "
-                        "the world has %lu particles", (unsigned long)i,
-                        (unsigned long)w->n);
+  snprintf(allowed, sizeof allowed, "it must be a particle index < n = %lu",
+           (unsigned long)w->n);
+  return adem_error_set_field(err, "i", ADEM_RULE_RANGE, allowed,
+                              "i = %lu is out of range", (unsigned long)i);
 }
 
 adem_status adem_world_set_particle(adem_world *world, size_t i,
@@ -497,10 +516,12 @@ adem_status adem_world_set_velocity(adem_world *world, size_t i,
   adem_status status = check_index(world, i, err);
   if (status)
     return status;
-  if (!(isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2])))
-    return adem_error_set(err, ADEM_EINVAL, "velocity of particle %lu is not "
-                          "finite: v = (%g, %g, %g)", (unsigned long)i, v[0],
-                          v[1], v[2]);
+  {
+    int c;
+    for (c = 0; c < 3; c++)
+      if (!isfinite(v[c]))
+        return not_finite(err, "v", c, v[c]);
+  }
   if (world->sleep[i].asleep)
     world_sleep_wake(world, i);
   for (c = 0; c < 3; c++)

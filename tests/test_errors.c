@@ -60,6 +60,11 @@ typedef struct {
   double F_scale;
   size_t n_bins;
   double edges[N_FORCE_BINS + 1];
+  struct {
+    double x[3], v[3], omega[3], r;
+    size_t i;
+  } particle;                    /* adem_world_add(), _set_particle(),
+                                    _set_velocity() on in->world */
 } inputs;
 
 static void inputs_default(inputs *in)
@@ -104,6 +109,9 @@ static void inputs_default(inputs *in)
     in->F_n[k] = 2.385e-7 * (double)(k + 1);
   in->include_wall = 1;
   in->F_scale = 2.385e-7;
+  in->particle.x[0] = in->particle.x[1] = 5e-6;
+  in->particle.x[2] = 3e-6;
+  in->particle.r = in->world.r_max;
   in->n_bins = N_FORCE_BINS;
   for (k = 0; k <= N_FORCE_BINS; k++)
     in->edges[k] = 0.5 * (double)k;
@@ -114,7 +122,8 @@ typedef enum {
   CALL_WORLD_DEF, CALL_SET_THREADS, CALL_DEPOSIT_DEF, CALL_PAIR_EFFECTIVE,
   CALL_PAIR, CALL_PAIR_WALL, CALL_TABLE, CALL_MATERIAL, CALL_MODEL, CALL_ALPHA,
   CALL_CELLS_DEF, CALL_CELLS_ALLOC, CALL_CELLS_BUILD, CALL_PHI, CALL_DEFAULT_SLAB,
-  CALL_PROFILE, CALL_COORDINATION, CALL_FORCES, N_CALLS
+  CALL_PROFILE, CALL_COORDINATION, CALL_FORCES, CALL_WORLD_ADD,
+  CALL_SET_PARTICLE, CALL_SET_VELOCITY, N_CALLS
 } call_kind;
 
 static const char *const call_names[N_CALLS] = {
@@ -125,7 +134,8 @@ static const char *const call_names[N_CALLS] = {
   "adem_cells_def_validate", "adem_cells_alloc", "adem_cells_build",
   "adem_packing_slab_volume_fraction", "adem_packing_default_slab",
   "adem_packing_profile", "adem_packing_coordination",
-  "adem_packing_force_histogram"
+  "adem_packing_force_histogram", "adem_world_add", "adem_world_set_particle",
+  "adem_world_set_velocity"
 };
 
 static adem_status call(inputs *in, call_kind kind, adem_error *err)
@@ -207,6 +217,26 @@ static adem_status call(inputs *in, call_kind kind, adem_error *err)
     return adem_packing_force_histogram(N_SPHERES, &contacts, in->include_wall,
                                         in->F_scale, in->edges, in->n_bins, hist,
                                         NULL, err);
+  case CALL_WORLD_ADD:
+  case CALL_SET_PARTICLE:
+  case CALL_SET_VELOCITY: {
+    /* add, or add a valid particle and then set it to the inputs */
+    const double x[3] = { 5e-6, 5e-6, 3e-6 }, v[3] = { 0, 0, 0 };
+    adem_world *w = adem_world_alloc(&in->world, err);
+    ck_assert_ptr_nonnull(w);
+    if (kind == CALL_WORLD_ADD) {
+      status = adem_world_add(w, in->particle.x, in->particle.v, in->particle.omega,
+                              in->particle.r, err);
+    } else {
+      ck_assert_int_eq(adem_world_add(w, x, v, NULL, in->world.r_max, err), ADEM_OK);
+      status = kind == CALL_SET_PARTICLE
+                   ? adem_world_set_particle(w, in->particle.i, in->particle.x,
+                                             in->particle.v, in->particle.omega, err)
+                   : adem_world_set_velocity(w, in->particle.i, in->particle.v, err);
+    }
+    adem_world_free(w);
+    return status;
+  }
   case N_CALLS:
     break;
   }
@@ -361,6 +391,17 @@ static const rule_case rule_cases[] = {
   { CALL_FORCES, S(n_bins), 0, "n_bins", ADEM_RULE_POSITIVE },
   { CALL_FORCES, D(edges[3]), NAN, "edges[3]", ADEM_RULE_FINITE },
   { CALL_FORCES, D(edges[2]), 0.25, "edges[2]", ADEM_RULE_RANGE },
+  /* world.c: the particles */
+  { CALL_WORLD_ADD, D(particle.r), 2e-6, "r", ADEM_RULE_RANGE },
+  { CALL_WORLD_ADD, D(particle.r), NAN, "r", ADEM_RULE_RANGE },
+  { CALL_WORLD_ADD, D(particle.x[1]), INFINITY, "x[1]", ADEM_RULE_FINITE },
+  { CALL_WORLD_ADD, D(particle.x[2]), -1e-7, "x[2]", ADEM_RULE_RANGE },
+  { CALL_WORLD_ADD, D(particle.v[0]), NAN, "v[0]", ADEM_RULE_FINITE },
+  { CALL_WORLD_ADD, D(particle.omega[2]), NAN, "omega[2]", ADEM_RULE_FINITE },
+  { CALL_SET_PARTICLE, S(particle.i), 1, "i", ADEM_RULE_RANGE },
+  { CALL_SET_PARTICLE, D(particle.x[2]), NAN, "x[2]", ADEM_RULE_FINITE },
+  { CALL_SET_VELOCITY, S(particle.i), -1.0, "i", ADEM_RULE_RANGE },
+  { CALL_SET_VELOCITY, D(particle.v[2]), INFINITY, "v[2]", ADEM_RULE_FINITE },
 };
 
 static void spoil(inputs *in, const rule_case *c)
