@@ -512,9 +512,11 @@ START_TEST(test_world_errors)
   x[2] = 2e-6;
   v[1] = NAN;
   ck_assert_int_eq(adem_world_add(w, x, v, NULL, 1e-6, &err), ADEM_EINVAL);
+  ck_assert_str_eq(err.message, "v[1] = nan is not finite: a particle's position, "
+                   "velocity and spin must be finite");
   v[1] = 0;
   ck_assert_int_eq(adem_world_set_particle(w, 0, x, v, NULL, &err), ADEM_EINVAL);
-  ck_assert_ptr_nonnull(strstr(err.message, "index 0"));
+  ck_assert_str_eq(err.message, "i = 0 is out of range: it must be a particle index < n = 0");
   adem_world_free(w);
   adem_world_free(NULL);
 }
