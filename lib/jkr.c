@@ -442,13 +442,13 @@ adem_jkr_table *adem_jkr_table_alloc(size_t n, double d_max, adem_error *err)
   int failed;
 
   if (n < 16 || n > 10000000) {
-    adem_error_set_field(err, "table n", ADEM_RULE_RANGE,
+    adem_error_set_field(err, "n", ADEM_RULE_RANGE,
                          "the number of knots must be in [16, 10000000]",
-                         "table n = %lu is out of range", (unsigned long)n);
+                         "n = %lu is out of range", (unsigned long)n);
     return NULL;
   }
   if (!(d_max > 0 && d_max <= 1e6)) {
-    adem_error_range(err, NULL, "table d_max", d_max, ADEM_RULE_RANGE,
+    adem_error_range(err, NULL, "d_max", d_max, ADEM_RULE_RANGE,
                      "the largest tabulated delta/delta_C must be in (0, 1e6]");
     return NULL;
   }

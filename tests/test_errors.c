@@ -336,8 +336,8 @@ static const rule_case rule_cases[] = {
   { CALL_PAIR, D(pair.w), NAN, "pair.w", ADEM_RULE_NONNEGATIVE },
   { CALL_PAIR_WALL, D(pair.r_i), -1e-6, "r_i", ADEM_RULE_POSITIVE },
   { CALL_PAIR_WALL, D(pair.wall.E), 0, "wall.E", ADEM_RULE_POSITIVE },
-  { CALL_TABLE, S(table.n), 15, "table n", ADEM_RULE_RANGE },
-  { CALL_TABLE, D(table.d_max), 0, "table d_max", ADEM_RULE_RANGE },
+  { CALL_TABLE, S(table.n), 15, "n", ADEM_RULE_RANGE },
+  { CALL_TABLE, D(table.d_max), 0, "d_max", ADEM_RULE_RANGE },
 
   /* params.c, directly */
   { CALL_MATERIAL, D(material.E), INFINITY, "material.E", ADEM_RULE_POSITIVE },
