@@ -23,7 +23,7 @@ threaded_suites = [
 # suite 'slow', run by CI and by './test.sh --suite slow', not by ./test.sh.
 # They run in order (priority), one at a time (so OpenMP's spinning wait,
 # the default, costs nothing and gains the second core); 'absolute' reuses the L = 20
-# r_p measurement of 'table_s2'.  'absolute' (doc/model.md §10) and 'table_s2'
+# r_p measurement of 'table_s2', and 'sleep_u0_10' the exact seed 1 of 'u0_10'.  'absolute' (doc/model.md §10) and 'table_s2'
 # (measured: L = 40 r_p comes out looser, see test_slow.c) are expected to
 # fail; meson reports an unexpected pass as a failure.
 test_slow_exe = executable('test_slow', 'test_slow.c',
@@ -32,6 +32,8 @@ test('table_s2', test_slow_exe, args : ['table_s2'], suite : 'slow',
      timeout : 3600, is_parallel : false, priority : 30, should_fail : true)
 test('u0_10', test_slow_exe, args : ['u0_10'], suite : 'slow',
      timeout : 3600, is_parallel : false, priority : 20)
+test('sleep_u0_10', test_slow_exe, args : ['sleep'], suite : 'slow',
+     timeout : 3600, is_parallel : false, priority : 15)
 test('absolute_table_s2', test_slow_exe, args : ['absolute'], suite : 'slow',
      timeout : 3600, is_parallel : false, priority : 10, should_fail : true)
 

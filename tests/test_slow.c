@@ -8,6 +8,12 @@
  *                            bench/table_s2.sh measured: registered as
  *                            expected to fail (see SCATTER_PHI below);
  *   test_slow u0_10      (2) U0 = 10 m/s gives phi = 0.575 +- 0.02;
+ *   test_slow sleep      (4) sleeping (sleep = 1) against exact stepping at
+ *                            U0 = 10 m/s, seeds 1-3: the means of phi and
+ *                            Z agree within two combined standard errors
+ *                            and within 0.005 and 0.05 (doc chapter 7; the
+ *                            full study, 5-10 seeds per condition, is
+ *                            bench/sleep_equivalence_w30*.sweep);
  *   test_slow absolute   (3) the absolute Table S2 band, phi = 0.149 +-
  *                            0.015 and Z = 2.21 +- 0.15, at L = 20 r_p:
  *                            registered as expected to fail (doc/model.md
@@ -18,7 +24,8 @@
  *
  * Mode (1) leaves its L = 20 r_p measurement in slow_table_s2_L20.txt in
  * the working directory; mode (3) reuses it when present instead of
- * running the same deposition again.
+ * running the same deposition again.  Likewise mode (2) leaves its
+ * measurement in slow_u0_10.txt, which mode (4) reuses as its exact seed 1.
  */
 #include <math.h>
 #include <stdio.h>
@@ -50,7 +57,7 @@ typedef struct {
   double phi, Z;
 } measure;
 
-static measure deposit(double L, unsigned long seed, double U0)
+static measure deposit_mode(double L, unsigned long seed, double U0, int sleep)
 {
   adem_world_def w = adem_world_def_default();
   adem_deposit_def d = adem_deposit_def_default();
@@ -68,7 +75,9 @@ static measure deposit(double L, unsigned long seed, double U0)
 
   w.L_x = w.L_y = L;
   w.U0 = d.U0 = U0;
-  w.threads = 2;   /* results do not depend on it */
+  w.threads = sleep ? 1 : 2;   /* results do not depend on it; sleeping
+                                 steps on one thread */
+  w.sleep = sleep;
   d.seed = seed;
   dep = adem_deposit_alloc(&w, &d, &err);
   ck_assert_msg(dep != NULL, "%s", err.message);
@@ -105,22 +114,43 @@ static measure deposit(double L, unsigned long seed, double U0)
   free(ci);
   free(cj);
   adem_deposit_free(dep);
-  printf("deposition L = %g m, seed %lu, U0 = %g m/s: phi = %.4f, Z = %.3f\n",
-         L, seed, U0, m.phi, m.Z);
+  printf("deposition L = %g m, seed %lu, U0 = %g m/s, sleep = %d: phi = %.4f, "
+         "Z = %.3f\n", L, seed, U0, sleep, m.phi, m.Z);
   return m;
 }
 
+static measure deposit(double L, unsigned long seed, double U0)
+{
+  return deposit_mode(L, seed, U0, 0);
+}
+
+/* A measurement kept for another mode of this program, and read back. */
+static void keep(const char *path, measure m)
+{
+  FILE *fp = fopen(path, "w");
+  if (fp) {
+    fprintf(fp, "%.17g %.17g\n", m.phi, m.Z);
+    fclose(fp);
+  }
+}
+
+static int kept(const char *path, measure *m)
+{
+  FILE *fp = fopen(path, "r");
+  int ok = fp != NULL && fscanf(fp, "%lf %lf", &m->phi, &m->Z) == 2;
+  if (fp)
+    fclose(fp);
+  return ok;
+}
+
 static const char *cache = "slow_table_s2_L20.txt";
+static const char *cache_u0_10 = "slow_u0_10.txt";
 
 START_TEST(test_table_s2_box_size)
 {
   measure a = deposit(20e-6, 1, 0.5), b = deposit(40e-6, 1, 0.5);
   double tol_phi = 2.0 * sqrt(2.0) * SCATTER_PHI, tol_Z = 2.0 * sqrt(2.0) * SCATTER_Z;
-  FILE *fp = fopen(cache, "w");
-  if (fp) {
-    fprintf(fp, "%.17g %.17g\n", a.phi, a.Z);
-    fclose(fp);
-  }
+  keep(cache, a);
   /* The difference of two independent seeds has std sqrt(2) sigma; two
      of those is the band. */
   ck_assert_msg(fabs(a.phi - b.phi) <= tol_phi,
@@ -135,21 +165,68 @@ END_TEST
 START_TEST(test_u0_10)
 {
   measure m = deposit(20e-6, 1, 10.0);
+  keep(cache_u0_10, m);
   ck_assert_msg(fabs(m.phi - 0.575) <= 0.02, "phi = %.4f at U0 = 10 m/s, SI: 0.575", m.phi);
+}
+END_TEST
+
+/* Mean and standard error (sample deviation / sqrt(n)) of n values. */
+static void mean_se(const double *v, int n, double *mean, double *se)
+{
+  double s = 0, q = 0;
+  int k;
+  for (k = 0; k < n; k++)
+    s += v[k];
+  *mean = s / n;
+  for (k = 0; k < n; k++)
+    q += (v[k] - *mean) * (v[k] - *mean);
+  *se = sqrt(q / (n - 1) / n);
+}
+
+START_TEST(test_sleep_equivalence)
+{
+  enum { SEEDS = 3 };
+  double phi[2][SEEDS], Z[2][SEEDS], m_phi[2], se_phi[2], m_Z[2], se_Z[2], d, two_se;
+  int mode, k;
+  for (mode = 0; mode < 2; mode++)
+    for (k = 0; k < SEEDS; k++) {
+      measure m;
+      if (mode == 0 && k == 0 && kept(cache_u0_10, &m))
+        printf("exact seed 1 measured by 'test_slow u0_10': phi = %.4f, Z = %.3f\n",
+               m.phi, m.Z);
+      else
+        m = deposit_mode(20e-6, (unsigned long)k + 1, 10.0, mode);
+      phi[mode][k] = m.phi;
+      Z[mode][k] = m.Z;
+    }
+  for (mode = 0; mode < 2; mode++) {
+    mean_se(phi[mode], SEEDS, &m_phi[mode], &se_phi[mode]);
+    mean_se(Z[mode], SEEDS, &m_Z[mode], &se_Z[mode]);
+  }
+  printf("U0 = 10 m/s, seeds 1-3: phi %.4f +- %.4f exact, %.4f +- %.4f sleeping; "
+         "Z %.3f +- %.3f exact, %.3f +- %.3f sleeping\n", m_phi[0], se_phi[0], m_phi[1],
+         se_phi[1], m_Z[0], se_Z[0], m_Z[1], se_Z[1]);
+  d = m_phi[1] - m_phi[0];
+  two_se = 2 * sqrt(se_phi[0] * se_phi[0] + se_phi[1] * se_phi[1]);
+  ck_assert_msg(fabs(d) <= two_se && fabs(d) <= 0.005,
+                "phi: sleeping - exact = %+.4f, two combined se %.4f, tolerance 0.005",
+                d, two_se);
+  d = m_Z[1] - m_Z[0];
+  two_se = 2 * sqrt(se_Z[0] * se_Z[0] + se_Z[1] * se_Z[1]);
+  ck_assert_msg(fabs(d) <= two_se && fabs(d) <= 0.05,
+                "Z: sleeping - exact = %+.3f, two combined se %.3f, tolerance 0.05",
+                d, two_se);
 }
 END_TEST
 
 START_TEST(test_absolute_table_s2)
 {
   measure m;
-  FILE *fp = fopen(cache, "r");
-  if (fp == NULL || fscanf(fp, "%lf %lf", &m.phi, &m.Z) != 2)
+  if (!kept(cache, &m))
     m = deposit(20e-6, 1, 0.5);
   else
     printf("L = 20 r_p measured by 'test_slow table_s2': phi = %.4f, Z = %.3f\n",
            m.phi, m.Z);
-  if (fp)
-    fclose(fp);
   printf("Table S2 (SI): phi = 0.149, Z = 2.21; adem: phi = %.4f, Z = %.3f\n",
          m.phi, m.Z);
   ck_assert_msg(fabs(m.phi - 0.149) <= 0.015 && fabs(m.Z - 2.21) <= 0.15,
@@ -171,8 +248,10 @@ int main(int argc, char **argv)
     tcase_add_test(tc, test_u0_10);
   else if (argc > 1 && strcmp(argv[1], "absolute") == 0)
     tcase_add_test(tc, test_absolute_table_s2);
+  else if (argc > 1 && strcmp(argv[1], "sleep") == 0)
+    tcase_add_test(tc, test_sleep_equivalence);
   else {
-    fprintf(stderr, "usage: %s table_s2|u0_10|absolute\n", argv[0]);
+    fprintf(stderr, "usage: %s table_s2|u0_10|sleep|absolute\n", argv[0]);
     return 2;
   }
   suite_add_tcase(s, tc);
