@@ -12,10 +12,11 @@ JOBS=${JOBS:-$(nproc)}
 
 # run_all NAME "key=value ..." ... : one deposition per argument, JOBS at a
 # time; NAME.json/.h5/.log land in $OUT, and NAME.commit names the commit of
-# the checkout that ran it.  Already finished runs are kept; a run that was
-# stopped (killed, or the machine went down) continues from its last
-# checkpoint, NAME.ckpt.h5, written every ADEM_CHECKPOINT_SECONDS (300) of
-# wall time.
+# the checkout that ran it, NAME.time its resources (GNU time: "max_rss_kb
+# wall_s user_s sys_s" of its last process).  Already finished runs are
+# kept; a run that was stopped (killed, or the machine went down) continues
+# from its last checkpoint, NAME.ckpt.h5, written every
+# ADEM_CHECKPOINT_SECONDS (300) of wall time.
 run_all() {
   local spec name commit
   commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
@@ -34,7 +35,7 @@ run_all() {
       run=($args threads=1 checkpoint_seconds=$CKPT_S)
     fi
     echo "$COMMIT" > "$out.commit"
-    if /usr/bin/env time -f "%M" -o "$out.rss" \
+    if /usr/bin/env time -f "%M %e %U %S" -o "$out.time" \
          "'"$DEPOSIT"'" "${run[@]}" -q --json -o "$out.h5" \
          > "$out.json.part" 2>> "$out.log"; then
       mv "$out.json.part" "$out.json"
