@@ -85,12 +85,15 @@ struct adem_cells {
   int built;              /* 1 after a successful build, 0 before/after a failure */
   size_t n;               /* number of spheres in it */
   size_t build_count;     /* successful builds so far */
+  size_t update_count;    /* of them, by adem_cells_update() searching only what moved */
   double *x0, *y0, *z0;   /* their positions, for adem_cells_needs_rebuild() */
+  double *r0;             /* and radii, for adem_cells_update() */
 
   /* Per-sphere work space, cap_particles entries each. */
   size_t cap_particles;
   size_t *cell_of;        /* cell index of sphere k */
   size_t *cell_list;      /* sphere indices grouped by cell, increasing within a cell */
+  unsigned char *moved;   /* adem_cells_update(): sphere k moved since the last build */
 
   /* The grid: cell (k_x, k_y, k_z) has index (k_z n_y + k_y) n_x + k_x. */
   size_t n_x, n_y, n_z;
@@ -102,6 +105,11 @@ struct adem_cells {
   /* The pair list. */
   adem_cells_pair *pairs;
   size_t n_pairs, cap_pairs;
+
+  /* adem_cells_update()'s work space: the pairs that involve a sphere
+     that moved, and the merged list that replaces pairs. */
+  adem_cells_pair *touched, *merged;
+  size_t cap_touched, cap_merged;
 };
 
 /* ------------------------------------------------------------------ */
@@ -168,10 +176,14 @@ void adem_cells_free(adem_cells *c)
   free(c->x0);
   free(c->y0);
   free(c->z0);
+  free(c->r0);
+  free(c->moved);
   free(c->cell_of);
   free(c->cell_list);
   free(c->cell_start);
   free(c->pairs);
+  free(c->touched);
+  free(c->merged);
   free(c);
 }
 
@@ -222,6 +234,8 @@ static adem_status reserve_particles(adem_cells *c, size_t n, adem_error *err)
   if (grow((void **)&c->x0, cap, sizeof *c->x0) ||
       grow((void **)&c->y0, cap, sizeof *c->y0) ||
       grow((void **)&c->z0, cap, sizeof *c->z0) ||
+      grow((void **)&c->r0, cap, sizeof *c->r0) ||
+      grow((void **)&c->moved, cap, sizeof *c->moved) ||
       grow((void **)&c->cell_of, cap, sizeof *c->cell_of) ||
       grow((void **)&c->cell_list, cap, sizeof *c->cell_list))
     return out_of_memory(err, "particles", cap);
@@ -462,13 +476,32 @@ static void sort_run(adem_cells_pair *run, size_t len)
   }
 }
 
+/* The pair test of a build: are spheres i < j closer than
+   r_i + r_j + range + skin (minimum image)?  Every build, adem_cells_update()'s
+   too, decides with this one expression, so that they agree bit for bit. */
+static inline int close_pair(const adem_cells *c, size_t i, size_t j,
+                             const double *x, const double *y, const double *z,
+                             const double *r)
+{
+  const double L_x = c->def.L_x, L_y = c->def.L_y;
+  double d_x = x[j] - x[i], d_y = y[j] - y[i], d_z = z[j] - z[i];
+  double c_ij = r[i] + r[j] + c->def.range + c->def.skin;
+  /* The documented test (cells.h) subtracts L round(d / L); for |d| < L/4
+     the quotient is below 1/2 even after rounding, so round() gives 0 and
+     the division and the call can be skipped. */
+  if (!(fabs(d_x) < 0.25 * L_x))
+    d_x -= L_x * round(d_x / L_x);
+  if (!(fabs(d_y) < 0.25 * L_y))
+    d_y -= L_y * round(d_y / L_y);
+  return d_x * d_x + d_y * d_y + d_z * d_z < c_ij * c_ij;
+}
+
 /* [doc:find-pairs] */
 /* Step 3 of the build: the pairs of sphere i with every j > i. */
 static adem_status find_pairs_of(adem_cells *c, size_t i, const double *x,
                                  const double *y, const double *z,
                                  const double *r, adem_error *err)
 {
-  const double L_x = c->def.L_x, L_y = c->def.L_y;
   size_t cell = c->cell_of[i];
   size_t kx = cell % c->n_x;
   size_t ky = (cell / c->n_x) % c->n_y;
@@ -492,16 +525,7 @@ static adem_status find_pairs_of(adem_cells *c, size_t i, const double *x,
            the end visits exactly the j > i and then stops. */
         for (; p > begin && c->cell_list[p - 1] > i; p--) {
           size_t j = c->cell_list[p - 1];
-          double d_x = x[j] - x[i], d_y = y[j] - y[i], d_z = z[j] - z[i];
-          double c_ij = r[i] + r[j] + c->def.range + c->def.skin;
-          /* The documented test (cells.h) subtracts L round(d / L); for
-             |d| < L/4 the quotient is below 1/2 even after rounding, so
-             round() gives 0 and the division and the call can be skipped. */
-          if (!(fabs(d_x) < 0.25 * L_x))
-            d_x -= L_x * round(d_x / L_x);
-          if (!(fabs(d_y) < 0.25 * L_y))
-            d_y -= L_y * round(d_y / L_y);
-          if (d_x * d_x + d_y * d_y + d_z * d_z < c_ij * c_ij) {
+          if (close_pair(c, i, j, x, y, z, r)) {
             status = push_pair(c, i, j, err);
             if (status)
               return status;
@@ -512,6 +536,25 @@ static adem_status find_pairs_of(adem_cells *c, size_t i, const double *x,
   return ADEM_OK;
 }
 /* [/doc:find-pairs] */
+
+/* The minimum image needs L >= 2 c_max in x and y. */
+static adem_status check_box(const adem_cells *c, double c_max, double r_max,
+                             adem_error *err)
+{
+  if (!(c->def.L_x >= 2 * c_max) || !(c->def.L_y >= 2 * c_max)) {
+    int in_x = !(c->def.L_x >= 2 * c_max);
+    char allowed[ADEM_ERROR_MESSAGE_SIZE];
+    snprintf(allowed, sizeof allowed, "the box period must be at least "
+             "2 (2 r_max + range + skin) = %g m (r_max = %g m)", 2 * c_max,
+             r_max);
+    return adem_error_set_field(err, in_x ? "cells.L_x" : "cells.L_y",
+                                ADEM_RULE_RANGE, allowed,
+                                "%s = %g is too small for the minimum image",
+                                in_x ? "cells.L_x" : "cells.L_y",
+                                in_x ? c->def.L_x : c->def.L_y);
+  }
+  return ADEM_OK;
+}
 
 adem_status adem_cells_build(adem_cells *c, size_t n, const double *x,
                              const double *y, const double *z,
@@ -533,18 +576,9 @@ adem_status adem_cells_build(adem_cells *c, size_t n, const double *x,
 
   if (n > 0) {
     c_max = 2 * r_max + c->def.range + c->def.skin;
-    if (!(c->def.L_x >= 2 * c_max) || !(c->def.L_y >= 2 * c_max)) {
-      int in_x = !(c->def.L_x >= 2 * c_max);
-      char allowed[ADEM_ERROR_MESSAGE_SIZE];
-      snprintf(allowed, sizeof allowed, "the box period must be at least "
-               "2 (2 r_max + range + skin) = %g m (r_max = %g m)", 2 * c_max,
-               r_max);
-      return adem_error_set_field(err, in_x ? "cells.L_x" : "cells.L_y",
-                                  ADEM_RULE_RANGE, allowed,
-                                  "%s = %g is too small for the minimum image",
-                                  in_x ? "cells.L_x" : "cells.L_y",
-                                  in_x ? c->def.L_x : c->def.L_y);
-    }
+    status = check_box(c, c_max, r_max, err);
+    if (status)
+      return status;
     status = reserve_particles(c, n, err);
     if (status)
       return status;
@@ -563,6 +597,7 @@ adem_status adem_cells_build(adem_cells *c, size_t n, const double *x,
     memcpy(c->x0, x, n * sizeof *x);
     memcpy(c->y0, y, n * sizeof *y);
     memcpy(c->z0, z, n * sizeof *z);
+    memcpy(c->r0, r, n * sizeof *r);
   }
 
   c->n = n;
@@ -570,6 +605,175 @@ adem_status adem_cells_build(adem_cells *c, size_t n, const double *x,
   c->build_count++;
   return adem_error_clear(err);
 }
+
+/* [doc:cells-update] */
+/*
+ * adem_cells_update(): the build's pair list, searching only around the
+ * spheres that moved.
+ *
+ * A pair of two spheres that have not moved since the last build (same
+ * centre and radius, bit for bit) is close now exactly when it was close
+ * then, so it is in the last list exactly when it belongs in the new one:
+ * those pairs are copied.  Every pair with a sphere that moved is found
+ * afresh, by a look at the 27 cells around each sphere that moved.  The
+ * two sorted lists are merged.  Each pair is decided by close_pair() on
+ * the same numbers as a build would decide it, so the result is the
+ * build's list, bit for bit; only the search is smaller.  The binning into
+ * cells still visits every sphere, a few operations each.
+ */
+
+/* Appends (i, j) to the list *list of *n entries and capacity *cap. */
+static int push_to(adem_cells_pair **list, size_t *n, size_t *cap, size_t i,
+                   size_t j)
+{
+  if (*n == *cap) {
+    size_t grown = next_capacity(*cap, *n + 1);
+    if (grown < 64)
+      grown = 64;
+    if (grow((void **)list, grown, sizeof **list))
+      return -1;
+    *cap = grown;
+  }
+  (*list)[*n].i = i;
+  (*list)[*n].j = j;
+  (*n)++;
+  return 0;
+}
+
+static int compare_pair(const void *a, const void *b)
+{
+  const adem_cells_pair *p = a, *q = b;
+  if (p->i != q->i)
+    return (p->i > q->i) - (p->i < q->i);
+  return (p->j > q->j) - (p->j < q->j);
+}
+
+/* The pairs of moved sphere a with every sphere b near it that has not
+   moved, or that moved and has b > a (so that each pair is found once),
+   appended to c->touched as (min, max). */
+static int touched_pairs_of(adem_cells *c, size_t a, size_t *n_touched,
+                            const double *x, const double *y, const double *z,
+                            const double *r)
+{
+  size_t cell = c->cell_of[a];
+  size_t kx = cell % c->n_x;
+  size_t ky = (cell / c->n_x) % c->n_y;
+  size_t kz = cell / (c->n_x * c->n_y);
+  size_t xs[3], ys[3], n_xs, n_ys, u, v, lz, hz, layer, p;
+
+  n_xs = neighbour_columns(kx, c->n_x, xs);
+  n_ys = neighbour_columns(ky, c->n_y, ys);
+  lz = kz == 0 ? 0 : kz - 1;
+  hz = kz + 1 < c->n_z ? kz + 1 : kz;
+  for (layer = lz; layer <= hz; layer++)
+    for (v = 0; v < n_ys; v++)
+      for (u = 0; u < n_xs; u++) {
+        size_t other = (layer * c->n_y + ys[v]) * c->n_x + xs[u];
+        for (p = c->cell_start[other]; p < c->cell_start[other + 1]; p++) {
+          size_t b = c->cell_list[p];
+          size_t i = a < b ? a : b, j = a < b ? b : a;
+          if (b == a || (c->moved[b] && b < a))
+            continue;
+          if (close_pair(c, i, j, x, y, z, r) &&
+              push_to(&c->touched, n_touched, &c->cap_touched, i, j))
+            return -1;
+        }
+      }
+  return 0;
+}
+
+adem_status adem_cells_update(adem_cells *c, size_t n, const double *x,
+                              const double *y, const double *z,
+                              const double *r, adem_error *err)
+{
+  double r_max, z_lo, z_hi;
+  size_t k, n_moved = 0, n_touched = 0, n_merged = 0, a = 0, b = 0;
+  adem_cells_pair *swap;
+  adem_status status;
+
+  if (c == NULL)
+    return adem_error_set(err, ADEM_EINVAL, "adem_cells_update: cells is NULL");
+  if (!c->built || n < c->n || n == 0)
+    return adem_cells_build(c, n, x, y, z, r, err);
+  status = check_input(c, n, x, y, z, r, &r_max, &z_lo, &z_hi, err);
+  if (status == ADEM_OK)
+    status = check_box(c, 2 * r_max + c->def.range + c->def.skin, r_max, err);
+  if (status == ADEM_OK)
+    status = reserve_particles(c, n, err);
+  if (status) {
+    c->built = 0;
+    c->n_pairs = 0;
+    return status;
+  }
+  for (k = 0; k < c->n; k++) {
+    c->moved[k] = x[k] != c->x0[k] || y[k] != c->y0[k] || z[k] != c->z0[k] ||
+                  r[k] != c->r0[k];
+    n_moved += c->moved[k];
+  }
+  for (; k < n; k++)
+    c->moved[k] = 1;   /* added since the last build */
+  n_moved += n - c->n;
+  /* When most spheres moved, the plain build is the shorter way. */
+  if (2 * n_moved > n)
+    return adem_cells_build(c, n, x, y, z, r, err);
+
+  c->built = 0;
+  size_grid(c, n, 2 * r_max + c->def.range + c->def.skin, z_lo, z_hi);
+  status = reserve_cells(c, c->n_x * c->n_y * c->n_z, err);
+  if (status) {
+    c->n_pairs = 0;
+    return status;
+  }
+  sort_into_cells(c, n, x, y, z);
+  for (k = 0; k < n; k++)
+    if (c->moved[k] && touched_pairs_of(c, k, &n_touched, x, y, z, r))
+      goto no_memory;
+  qsort(c->touched, n_touched, sizeof *c->touched, compare_pair);
+  /* Merge the last list's pairs of two unmoved spheres with the touched
+     ones; both are sorted by (i, j) and no pair is in both. */
+  while (a < c->n_pairs || b < n_touched) {
+    const adem_cells_pair *old = a < c->n_pairs ? &c->pairs[a] : NULL;
+    if (old != NULL && (c->moved[old->i] || c->moved[old->j])) {
+      a++;
+      continue;
+    }
+    if (old != NULL && (b == n_touched || compare_pair(old, &c->touched[b]) < 0)) {
+      if (push_to(&c->merged, &n_merged, &c->cap_merged, old->i, old->j))
+        goto no_memory;
+      a++;
+    } else {
+      if (push_to(&c->merged, &n_merged, &c->cap_merged, c->touched[b].i,
+                  c->touched[b].j))
+        goto no_memory;
+      b++;
+    }
+  }
+  swap = c->pairs;
+  c->pairs = c->merged;
+  c->merged = swap;
+  k = c->cap_pairs;
+  c->cap_pairs = c->cap_merged;
+  c->cap_merged = k;
+  c->n_pairs = n_merged;
+  for (k = 0; k < n; k++)
+    if (c->moved[k]) {
+      c->x0[k] = x[k];
+      c->y0[k] = y[k];
+      c->z0[k] = z[k];
+      c->r0[k] = r[k];
+    }
+  c->n = n;
+  c->built = 1;
+  c->build_count++;
+  c->update_count++;
+  return adem_error_clear(err);
+
+no_memory:
+  c->n_pairs = 0;
+  return adem_error_set(err, ADEM_ENOMEM, "adem_cells_update: out of memory "
+                        "for the pairs of %lu moved spheres", (unsigned long)n_moved);
+}
+/* [/doc:cells-update] */
 
 /* ------------------------------------------------------------------ */
 /* Queries                                                             */
@@ -659,4 +863,9 @@ void adem_cells_min_image(const adem_cells *c, double d[3])
 size_t adem_cells_build_count(const adem_cells *c)
 {
   return c == NULL ? 0 : c->build_count;
+}
+
+size_t adem_cells_update_count(const adem_cells *c)
+{
+  return c == NULL ? 0 : c->update_count;
 }

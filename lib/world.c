@@ -668,7 +668,7 @@ adem_status world_rebuild(adem_world *w, adem_error *err)
   adem_status status;
   world_slot *fresh, *swap;
 
-  status = adem_cells_build(w->cells, w->n, w->x[0], w->x[1], w->x[2], w->r, err);
+  status = adem_cells_update(w->cells, w->n, w->x[0], w->x[1], w->x[2], w->r, err);
   if (status)
     return status;
   pairs = adem_cells_pairs(w->cells, &n_pairs);

@@ -725,6 +725,144 @@ START_TEST(test_box_at_limit)
 }
 END_TEST
 
+/* ------------------------------------------------------------------ */
+/* adem_cells_update()                                                 */
+/* ------------------------------------------------------------------ */
+
+/* c's pair list equals ref's, entry for entry. */
+static void assert_same_pairs(const adem_cells *c, const adem_cells *ref,
+                              const char *name, int round)
+{
+  size_t n_c, n_ref, k;
+  const adem_cells_pair *got = adem_cells_pairs(c, &n_c);
+  const adem_cells_pair *want = adem_cells_pairs(ref, &n_ref);
+  ck_assert_msg(n_c == n_ref, "%s, round %d: %lu pairs updated, %lu built", name,
+                round, (unsigned long)n_c, (unsigned long)n_ref);
+  for (k = 0; k < n_c; k++)
+    ck_assert_msg(got[k].i == want[k].i && got[k].j == want[k].j,
+                  "%s, round %d: pair %lu is (%lu, %lu) updated, (%lu, %lu) built",
+                  name, round, (unsigned long)k, (unsigned long)got[k].i,
+                  (unsigned long)got[k].j, (unsigned long)want[k].i,
+                  (unsigned long)want[k].j);
+}
+
+/*
+ * On every configuration, rounds of moves: a share of the spheres (none,
+ * 1 %, 20 %, then 60 %, which is past the fallback to a whole build)
+ * moves by up to two radii in each direction, across the periodic faces
+ * too; one round also changes a radius and adds three spheres.  After
+ * each round adem_cells_update() on one object must give exactly the list
+ * adem_cells_build() gives on another, and must have searched only around
+ * the moved spheres (update_count) except where it falls back.
+ */
+START_TEST(test_update_matches_build)
+{
+  static const double share[] = { 0, 0.01, 0.2, 0.01, 0.6, 0.05 };
+  const config_case *k = &config_cases[_i];
+  adem_cells_def def = case_def(k);
+  spheres s = make_spheres(k, &def);
+  size_t n = s.n, cap = s.n + 3, i;
+  double *x = malloc(cap * sizeof *x), *y = malloc(cap * sizeof *y),
+         *z = malloc(cap * sizeof *z), *r = malloc(cap * sizeof *r);
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  adem_error err;
+  adem_cells *c = adem_cells_alloc(&def, &err), *ref = adem_cells_alloc(&def, &err);
+  int round;
+
+  ck_assert(x && y && z && r && rng && c && ref);
+  gsl_rng_set(rng, 1000 + k->seed);
+  memcpy(x, s.x, n * sizeof *x);
+  memcpy(y, s.y, n * sizeof *y);
+  memcpy(z, s.z, n * sizeof *z);
+  memcpy(r, s.r, n * sizeof *r);
+  ck_assert_int_eq(adem_cells_update(c, n, x, y, z, r, &err), ADEM_OK);   /* a first build */
+  ck_assert_uint_eq(adem_cells_update_count(c), 0);
+  for (round = 0; round < (int)(sizeof share / sizeof share[0]); round++) {
+    size_t before = adem_cells_update_count(c), moved = 0;
+    for (i = 0; i < n; i++) {
+      if (!(gsl_rng_uniform(rng) < share[round]))
+        continue;
+      x[i] += 2 * k->r_hi * (2 * gsl_rng_uniform(rng) - 1);
+      y[i] += 2 * k->r_hi * (2 * gsl_rng_uniform(rng) - 1);
+      z[i] += 2 * k->r_hi * gsl_rng_uniform(rng);   /* up: stays above z_min */
+      moved++;
+    }
+    if (round == 3 && n > 0) {
+      r[n / 2] = k->r_lo + (k->r_hi - k->r_lo) * 0.25;   /* a radius changes */
+      moved++;
+      for (i = n; i < cap; i++) {                       /* three spheres added */
+        x[i] = def.L_x * gsl_rng_uniform(rng);
+        y[i] = def.L_y * gsl_rng_uniform(rng);
+        z[i] = z[i - 1] + 0.5 * k->r_lo;
+        r[i] = k->r_lo;
+      }
+      moved += cap - n;
+      n = cap;
+    }
+    ck_assert_msg(adem_cells_update(c, n, x, y, z, r, &err) == ADEM_OK,
+                  "%s, round %d: %s", k->name, round, err.message);
+    ck_assert_int_eq(adem_cells_build(ref, n, x, y, z, r, &err), ADEM_OK);
+    assert_same_pairs(c, ref, k->name, round);
+    ck_assert_int_eq(adem_cells_needs_rebuild(c, n, x, y, z), 0);
+    ck_assert_msg(adem_cells_update_count(c) == before + (n > 0 && 2 * moved <= n),
+                  "%s, round %d: %lu of %lu moved, update_count %lu -> %lu", k->name,
+                  round, (unsigned long)moved, (unsigned long)n,
+                  (unsigned long)before, (unsigned long)adem_cells_update_count(c));
+  }
+  /* Fewer spheres than the last build: a whole build, the same list. */
+  if (n > 1) {
+    size_t before = adem_cells_update_count(c);
+    ck_assert_int_eq(adem_cells_update(c, n - 1, x, y, z, r, &err), ADEM_OK);
+    ck_assert_int_eq(adem_cells_build(ref, n - 1, x, y, z, r, &err), ADEM_OK);
+    assert_same_pairs(c, ref, k->name, -1);
+    ck_assert_uint_eq(adem_cells_update_count(c), before);
+  }
+  gsl_rng_free(rng);
+  adem_cells_free(c);
+  adem_cells_free(ref);
+  free(x);
+  free(y);
+  free(z);
+  free(r);
+  spheres_free(&s);
+}
+END_TEST
+
+/* A moved sphere with a bad coordinate fails the update as it fails a
+   build, naming it; no list is left, and the next update is a whole build. */
+START_TEST(test_update_errors)
+{
+  const config_case *k = &config_cases[0];
+  adem_cells_def def = case_def(k);
+  spheres s = make_spheres(k, &def);
+  adem_error err;
+  adem_cells *c = adem_cells_alloc(&def, &err);
+  size_t n_pairs, before;
+  double keep = s.z[7];
+
+  ck_assert_ptr_nonnull(c);
+  ck_assert_int_eq(adem_cells_update(NULL, s.n, s.x, s.y, s.z, s.r, &err), ADEM_EINVAL);
+  ck_assert_ptr_nonnull(strstr(err.message, "cells is NULL"));
+  ck_assert_int_eq(adem_cells_build(c, s.n, s.x, s.y, s.z, s.r, &err), ADEM_OK);
+  s.z[7] = NAN;
+  ck_assert_int_eq(adem_cells_update(c, s.n, s.x, s.y, s.z, s.r, &err), ADEM_EINVAL);
+  ck_assert_str_eq(err.field, "z[7]");
+  ck_assert_ptr_null(adem_cells_pairs(c, &n_pairs));
+  ck_assert_uint_eq(n_pairs, 0);
+  ck_assert_int_eq(adem_cells_needs_rebuild(c, s.n, s.x, s.y, s.z), 1);
+  s.z[7] = def.z_min - 1e-9;
+  ck_assert_int_eq(adem_cells_update(c, s.n, s.x, s.y, s.z, s.r, &err), ADEM_EINVAL);
+  ck_assert_str_eq(err.field, "z[7]");
+  s.z[7] = keep;
+  before = adem_cells_update_count(c);
+  ck_assert_int_eq(adem_cells_update(c, s.n, s.x, s.y, s.z, s.r, &err), ADEM_OK);
+  ck_assert_uint_eq(adem_cells_update_count(c), before);   /* a whole build */
+  ck_assert_uint_ge(adem_cells_pairs(c, &n_pairs) != NULL ? n_pairs : 0, k->min_pairs);
+  adem_cells_free(c);
+  spheres_free(&s);
+}
+END_TEST
+
 static Suite *cells_suite(void)
 {
   Suite *s = suite_create("cells");
@@ -734,6 +872,11 @@ static Suite *cells_suite(void)
   tcase_add_loop_test(tc, test_matches_naive, 0, (int)N_CONFIG_CASES);
   tcase_add_test(tc, test_cutoff_boundary);
   tcase_add_test(tc, test_reuse_and_determinism);
+  suite_add_tcase(s, tc);
+
+  tc = tcase_create("update");
+  tcase_add_loop_test(tc, test_update_matches_build, 0, (int)N_CONFIG_CASES);
+  tcase_add_test(tc, test_update_errors);
   suite_add_tcase(s, tc);
 
   tc = tcase_create("rebuild");

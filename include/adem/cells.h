@@ -167,6 +167,27 @@ ADEM_API adem_status adem_cells_build(adem_cells *c, size_t n, const double *x,
                                       const double *y, const double *z,
                                       const double *r, adem_error *err);
 
+/*
+ * The same pair list as adem_cells_build() with the same arguments, bit
+ * for bit, found with less work when few spheres have moved: a sphere
+ * whose centre and radius are exactly those of the last build keeps its
+ * pairs with the other such spheres from the last list, and only the
+ * spheres that moved (and those added since, indices >= the last build's
+ * n) are searched for neighbours.  The cost is O(n) small steps (the
+ * comparison with the last build and the binning) plus the search around
+ * the spheres that moved.  A world with sleeping (adem/world.h) holds its
+ * sleeping spheres still, so its rebuilds search only around the awake
+ * ones.
+ *
+ * Falls back to adem_cells_build() when no build has succeeded, when n is
+ * smaller than the last build's (the caller may have renumbered), or when
+ * more than half the spheres moved.  Fails as adem_cells_build() does, and
+ * also with ADEM_ENOMEM; after a failure no pair list exists.
+ */
+ADEM_API adem_status adem_cells_update(adem_cells *c, size_t n, const double *x,
+                                       const double *y, const double *z,
+                                       const double *r, adem_error *err);
+
 /* One entry of the pair list: particle indices with i < j. */
 typedef struct adem_cells_pair {
   size_t i, j;
@@ -174,9 +195,10 @@ typedef struct adem_cells_pair {
 
 /*
  * The pair list of the last successful build, sorted by i then j, and its
- * length in *n_pairs.  Valid until the next adem_cells_build() or
- * adem_cells_free() on c.  Before any build (or after a failed one) it is
- * empty: *n_pairs = 0 and the pointer may be NULL.
+ * length in *n_pairs.  Valid until the next adem_cells_build(),
+ * adem_cells_update() or adem_cells_free() on c.  Before any build (or
+ * after a failed one) it is empty: *n_pairs = 0 and the pointer may be
+ * NULL.
  */
 ADEM_API const adem_cells_pair *adem_cells_pairs(const adem_cells *c, size_t *n_pairs);
 
@@ -213,8 +235,13 @@ ADEM_API int adem_cells_needs_rebuild_list(const adem_cells *c, size_t n, const 
  */
 ADEM_API void adem_cells_min_image(const adem_cells *c, double d[3]);
 
-/* How many builds of c have succeeded (for statistics and tests). */
+/* How many builds of c have succeeded (for statistics and tests),
+   adem_cells_update()'s included. */
 ADEM_API size_t adem_cells_build_count(const adem_cells *c);
+
+/* How many of them adem_cells_update() made by searching only around the
+   spheres that moved (not by falling back to a whole build). */
+ADEM_API size_t adem_cells_update_count(const adem_cells *c);
 
 #ifdef __cplusplus
 }
