@@ -24,7 +24,15 @@
  *     the pull-off force of two spheres: the scale
  *     of the forces its necks carry, a thousand times its weight for the
  *     defaults, so the weight of the spheres that land above it later does
- *     not count as a change).
+ *     not count as a change);
+ *
+ * and it then falls asleep only once it touches the substrate or a
+ * sphere that is asleep, so that the sleeping spheres grow from the
+ * substrate up, through contacts.  A cluster of spheres that stuck
+ * together in flight, or that rebounded, is slow at the top of its arc
+ * and feels a steady force there (its weight): it passes every other
+ * test, but it stays awake and falls, where it would otherwise hang
+ * asleep in mid-air.
  *
  * A sleeping sphere wakes when a contact of it with an awake sphere is
  * made, breaks or slips, or when the force or the torque on it moves more
@@ -183,7 +191,7 @@ void world_sleep_wake(adem_world *w, size_t p)
   }
 }
 
-/* Does awake particle p touch anything (a pair or its wall in contact)? */
+/* Does particle p touch anything (a pair or its wall in contact)? */
 static int touches(const adem_world *w, size_t p)
 {
   size_t e;
@@ -191,6 +199,18 @@ static int touches(const adem_world *w, size_t p)
     return 1;
   for (e = w->csr_start[p]; e < w->csr_start[p + 1]; e++)
     if (w->slots[w->csr_entry[e] >> 1].h.in_contact)
+      return 1;
+  return 0;
+}
+
+/* Does particle p rest on the substrate or on a sleeping particle? */
+static int rests_on_sleeper(const adem_world *w, size_t p)
+{
+  size_t e;
+  if (w->def.wall && w->wall[p].h.in_contact)
+    return 1;
+  for (e = w->csr_start[p]; e < w->csr_start[p + 1]; e++)
+    if (w->slots[w->csr_entry[e] >> 1].h.in_contact && w->sleep[partner(w, e)].asleep)
       return 1;
   return 0;
 }
@@ -229,7 +249,7 @@ void world_sleep_update(adem_world *w)
       z->quiet_since = w->steps;
       memcpy(z->F_ref, F, sizeof F);
       memcpy(z->T_ref, T, sizeof T);
-    } else if (w->steps - z->quiet_since >= w->sleep_steps) {
+    } else if (w->steps - z->quiet_since >= w->sleep_steps && rests_on_sleeper(w, p)) {
       /* asleep: what it still moved with is frozen out */
       w->frozen += 0.5 * w->m[p] * v2 + 0.5 * s2 / (w->r[p] * w->r[p]) / w->inv_I[p];
       for (c = 0; c < 3; c++)

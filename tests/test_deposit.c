@@ -626,6 +626,47 @@ START_TEST(test_sleep_and_wake)
 END_TEST
 
 /*
+ * A dimer in mid-air does not fall asleep: two spheres that touch, at
+ * rest far above the substrate, are slow (below sleep_speed U0 for the
+ * first 2.5 ms of the fall) and feel a steady force (their weight) once
+ * their neck has settled, so they pass every quiet test; but nothing
+ * holds them up, and they fall, awake.  A sphere that touches the
+ * substrate does fall asleep, and a sphere on top of it after it.
+ */
+START_TEST(test_no_sleep_in_mid_air)
+{
+  adem_world_def wd = adem_world_def_default();
+  adem_world *w;
+  adem_error err;
+  adem_world_view view;
+  const double r = 1e-6;
+  double x1[3] = { 10e-6, 10e-6, 20e-6 }, x2[3] = { 10e-6 + 2 * r - 1e-9, 10e-6, 20e-6 };
+  double x3[3] = { 5e-6, 5e-6, r }, x4[3] = { 5e-6, 5e-6, 3 * r - 1e-9 };
+  double zero[3] = { 0, 0, 0 };
+  size_t k;
+  wd.sleep = 1;
+  wd.threads = 1;
+  w = adem_world_alloc(&wd, &err);
+  ck_assert_msg(w != NULL, "%s", err.message);
+  ck_assert_int_eq(adem_world_add(w, x1, zero, NULL, r, &err), ADEM_OK);
+  ck_assert_int_eq(adem_world_add(w, x2, zero, NULL, r, &err), ADEM_OK);
+  ck_assert_int_eq(adem_world_add(w, x3, zero, NULL, r, &err), ADEM_OK);
+  ck_assert_int_eq(adem_world_add(w, x4, zero, NULL, r, &err), ADEM_OK);
+  /* 40 sleep windows of the defaults (20 contact times each) */
+  for (k = 0; k < 40; k++)
+    ck_assert_int_eq(adem_integrate_run(w, 1000, &err), ADEM_OK);
+  view = adem_world_get_view(w);
+  ck_assert_uint_eq(adem_world_get_stats(w).contacts, 2);   /* the necks held */
+  ck_assert_msg(!adem_world_is_asleep(w, 0) && !adem_world_is_asleep(w, 1),
+                "the dimer fell asleep in mid-air");
+  ck_assert(view.x[2][0] < x1[2] && view.x[2][1] < x2[2]);   /* and it falls */
+  ck_assert_msg(adem_world_is_asleep(w, 2), "the sphere on the substrate is awake");
+  ck_assert_msg(adem_world_is_asleep(w, 3), "the sphere on the sleeper is awake");
+  adem_world_free(w);
+}
+END_TEST
+
+/*
  * The default skin (adem_world_default_skin): 0.1 r_max, 0.2 r_max with
  * sleeping; and the skin changes no result: a small bed deposited with
  * sleeping at the default skin and at 0.1 r_max ends with the same
@@ -810,6 +851,7 @@ static Suite *deposit_suite(void)
   tcase_add_test(runs, test_small_deposition);
   tcase_add_test(runs, test_reproducible_and_thread_independent);
   tcase_add_test(runs, test_sleep_and_wake);
+  tcase_add_test(runs, test_no_sleep_in_mid_air);
   tcase_add_test(runs, test_default_skin_changes_no_result);
   tcase_add_test(runs, test_non_adhesive_reaches_rest);
   suite_add_tcase(s, tc);
