@@ -263,7 +263,7 @@ ADEM_NOINLINE static adem_status rebuild_if_needed(adem_world *w, adem_error *er
 {
   adem_status status;
   if (!w->need_rebuild &&
-      !(w->def.sleep && !w->sleep_dirty
+      !(w->def.sleep && !w->sleep_dirty && w->n_flipped == 0
             ? adem_cells_needs_rebuild_list(w->cells, w->n, w->awake, w->n_awake,
                                             w->x[0], w->x[1], w->x[2])
             : adem_cells_needs_rebuild(w->cells, w->n, w->x[0], w->x[1], w->x[2])))
@@ -430,7 +430,7 @@ ADEM_HOT static adem_status step_sleeping(adem_world *w, double dt, adem_error *
   world_events ev = { 0, 0, 0 };
   size_t a, k, rebuilds = w->stats.rebuilds;
   adem_status status;
-  if (w->sleep_dirty && world_sleep_lists(w))
+  if ((w->sleep_dirty || w->n_flipped > 0) && world_sleep_refresh(w))
     return adem_error_set(err, ADEM_ENOMEM, "out of memory listing the awake particles");
   for (a = 0; a < w->n_awake; a++) {                  /* steps 1, 2 */
     size_t p = w->awake[a];

@@ -44,11 +44,16 @@
  *
  * Lists: which particles are awake, which slots have an awake particle
  * (the only ones evaluated), and which sleeping particles have such a slot
- * (the boundary, whose forces are summed each step to test the wake-up).
- * They are rebuilt when a particle falls asleep or wakes, and after a
- * rebuild of the pair list, in index order, so that a run is reproducible
- * bit for bit, and a checkpoint (which holds every particle's world_sleep)
- * resumes exactly.
+ * (the boundary, whose forces are summed each step to test the wake-up),
+ * each sorted by index, so that a run is reproducible bit for bit, and a
+ * checkpoint (which holds every particle's world_sleep) resumes exactly.
+ * After a rebuild of the pair list (which renumbers the slots) they are
+ * made anew from every particle and slot.  Between rebuilds only the
+ * particles that fell asleep or woke are noted (flipped), and at the next
+ * step only their entries, their slots' and their partners' are
+ * corrected, with a binary search and a move of the sorted tail each: the
+ * lists come out the same as made anew, at a cost that follows what
+ * changed rather than the size of the bed.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -104,6 +109,23 @@ adem_status world_sleep_lists(adem_world *w)
       !grow_list(&w->boundary, &w->cap_boundary, w->n) ||
       !grow_list(&w->active, &w->cap_active, w->n_slots))
     return ADEM_ENOMEM;
+  /* no flip is pending once the lists are made anew */
+  for (k = 0; k < w->n_flipped; k++)
+    w->flip_mark[w->flipped[k]] = 0;
+  w->n_flipped = 0;
+  if (w->cap_flipped < w->n || w->flip_mark == NULL) {
+    size_t cap = w->n + w->n / 2 + 16;
+    size_t *list = realloc(w->flipped, cap * sizeof *list);
+    unsigned char *mark;
+    if (list == NULL)
+      return ADEM_ENOMEM;
+    w->flipped = list;
+    if ((mark = realloc(w->flip_mark, cap)) == NULL)
+      return ADEM_ENOMEM;
+    memset(mark, 0, cap);
+    w->flip_mark = mark;
+    w->cap_flipped = cap;
+  }
   w->n_awake = w->n_boundary = 0;
   for (p = 0; p < w->n; p++) {
     if (!z[p].asleep) {
@@ -121,6 +143,76 @@ adem_status world_sleep_lists(adem_world *w)
     if (!z[w->slots[k].i].asleep || !z[w->slots[k].j].asleep)
       w->active[w->n_active++] = k;
   w->sleep_dirty = 0;
+  return ADEM_OK;
+}
+
+/* Notes that particle p fell asleep or woke (for world_sleep_refresh()).
+   The lists were made for the particles there are now (else sleep_dirty
+   is set), so flipped and flip_mark hold n entries. */
+static void note_flip(adem_world *w, size_t p)
+{
+  if (w->sleep_dirty)
+    return;   /* everything is made anew anyway */
+  if (!w->flip_mark[p]) {
+    w->flip_mark[p] = 1;
+    w->flipped[w->n_flipped++] = p;
+  }
+}
+
+/* Makes x a member of the sorted list[0 .. *n) or not, as want says. */
+static void set_member(size_t *list, size_t *n, size_t x, int want)
+{
+  size_t lo = 0, hi = *n;
+  while (lo < hi) {   /* the first entry >= x */
+    size_t mid = lo + (hi - lo) / 2;
+    if (list[mid] < x)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  if (lo < *n && list[lo] == x) {
+    if (!want) {
+      memmove(list + lo, list + lo + 1, (*n - lo - 1) * sizeof *list);
+      (*n)--;
+    }
+  } else if (want) {
+    memmove(list + lo + 1, list + lo, (*n - lo) * sizeof *list);
+    list[lo] = x;
+    (*n)++;
+  }
+}
+
+/* Is particle q on the boundary: asleep, with an awake partner? */
+static int on_boundary(const adem_world *w, size_t q)
+{
+  size_t e;
+  if (!w->sleep[q].asleep)
+    return 0;
+  for (e = w->csr_start[q]; e < w->csr_start[q + 1]; e++)
+    if (!w->sleep[partner(w, e)].asleep)
+      return 1;
+  return 0;
+}
+
+adem_status world_sleep_refresh(adem_world *w)
+{
+  size_t f, e;
+  if (w->sleep_dirty || w->need_rebuild)
+    return world_sleep_lists(w);
+  for (f = 0; f < w->n_flipped; f++) {
+    size_t p = w->flipped[f];
+    set_member(w->awake, &w->n_awake, p, !w->sleep[p].asleep);
+    set_member(w->boundary, &w->n_boundary, p, on_boundary(w, p));
+    for (e = w->csr_start[p]; e < w->csr_start[p + 1]; e++) {
+      size_t k = w->csr_entry[e] >> 1, q = partner(w, e);
+      set_member(w->active, &w->n_active, k,
+                 !w->sleep[w->slots[k].i].asleep || !w->sleep[w->slots[k].j].asleep);
+      set_member(w->boundary, &w->n_boundary, q, on_boundary(w, q));
+    }
+  }
+  for (f = 0; f < w->n_flipped; f++)
+    w->flip_mark[w->flipped[f]] = 0;
+  w->n_flipped = 0;
   return ADEM_OK;
 }
 
@@ -155,7 +247,7 @@ static void wake_one(adem_world *w, size_t p)
   z->quiet_since = w->steps;
   w->n_asleep--;
   w->wakeups++;
-  w->sleep_dirty = 1;
+  note_flip(w, p);
   if (!w->need_rebuild) {
     double F[3], T[3];
     int c;
@@ -258,7 +350,7 @@ void world_sleep_update(adem_world *w)
       memcpy(z->T_ref, T, sizeof T);
       z->asleep = 1;
       w->n_asleep++;
-      w->sleep_dirty = 1;
+      note_flip(w, p);
     }
     z->event = 0;
   }

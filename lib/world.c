@@ -220,6 +220,8 @@ static void free_particles(adem_world *w)
   free(w->sleep);
   free(w->awake);
   free(w->boundary);
+  free(w->flipped);
+  free(w->flip_mark);
 }
 
 void adem_world_free(adem_world *world)

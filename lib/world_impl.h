@@ -97,19 +97,27 @@ struct adem_world {
   double sleep_v2, sleep_F2, sleep_T2; /* thresholds, squared: (m/s)^2,
                                   N^2, (N m)^2 */
   size_t sleep_steps;          /* quiet steps before sleeping */
-  int sleep_dirty;             /* the lists below are out of date */
+  int sleep_dirty;             /* the lists below are out of date: rebuild */
   size_t *awake, n_awake, cap_awake;         /* awake particles, in order */
   size_t *boundary, n_boundary, cap_boundary; /* sleeping particles with an
                                                 active slot, in order */
   size_t *active, n_active, cap_active;      /* slots with an awake particle */
+  size_t *flipped, n_flipped, cap_flipped;   /* particles that fell asleep or
+                                                woke since the lists were made */
+  unsigned char *flip_mark;    /* flip_mark[p]: p is in flipped (n of them) */
 };
 
 /* sleep.c: the thresholds for world w (at allocation). */
 void world_sleep_init(adem_world *w);
 
-/* sleep.c: brings the awake, boundary and active lists up to date.
-   ADEM_ENOMEM if they cannot grow. */
+/* sleep.c: makes the awake, boundary and active lists anew, from every
+   particle and slot.  ADEM_ENOMEM if they cannot grow. */
 adem_status world_sleep_lists(adem_world *w);
+
+/* sleep.c: brings those lists up to date: anew if sleep_dirty, else by
+   changing only the entries of the particles in flipped (and of their
+   slots and partners).  ADEM_ENOMEM as above. */
+adem_status world_sleep_refresh(adem_world *w);
 
 /*
  * sleep.c, after a step's forces (the lists current): for each sleeping

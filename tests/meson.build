@@ -118,6 +118,15 @@ test_lanes_exe = executable('test_lanes', 'test_lanes.c',
   dependencies : [check_dep, gsl_dep, m_dep, omp_dep])
 test('lanes', test_lanes_exe, suite : 'unit', timeout : 300)
 
+# Sleeping's lists kept up to date against made anew (lib/sleep.c); it
+# reads the world's private lists, so it links the static library too.
+test_sleep_lists_exe = executable('test_sleep_lists', 'test_sleep_lists.c',
+  include_directories : adem_internal_inc,
+  link_with : libadem_ref,
+  link_args : adem_c_args,
+  dependencies : [check_dep, gsl_dep, m_dep, omp_dep])
+test('sleep_lists', test_sleep_lists_exe, suite : 'unit', timeout : 300)
+
 # (One of its cases runs two threads: PASSIVE, as for the threaded suites.
 # Under the sanitizers, with the machine's cores shared, it took over 300 s.)
 test('blocked', bash,

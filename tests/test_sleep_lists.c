@@ -1,0 +1,102 @@
+/*
+ * test_sleep_lists.c -- sleeping's lists kept up to date incrementally
+ * (lib/sleep.c, world_sleep_refresh()) equal the lists made anew from
+ * every particle and slot (world_sleep_lists()), entry for entry.
+ *
+ * A small bed is deposited with sleeping on, one step at a time; after
+ * each step the lists are brought up to date the way the next step does
+ * it (only the particles that fell asleep or woke in the step are
+ * corrected, with their slots and partners), copied, made anew and
+ * compared.  The steps cover the landing of every sphere, so particles
+ * fall asleep and wake in every combination, alone and in groups.  This
+ * uses the library's private headers and links it statically
+ * (tests/meson.build).
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <adem/adem.h>
+
+#include "testutil.h"
+#include "world_impl.h"
+
+static size_t *copy_list(const size_t *list, size_t n)
+{
+  size_t *c = malloc((n ? n : 1) * sizeof *c);
+  ck_assert_ptr_nonnull(c);
+  memcpy(c, list, n * sizeof *c);
+  return c;
+}
+
+static void assert_same(const char *what, const size_t *a, size_t n_a,
+                        const size_t *b, size_t n_b, size_t step)
+{
+  size_t k;
+  ck_assert_msg(n_a == n_b, "step %lu: %s has %lu entries kept up to date, "
+                "%lu made anew", (unsigned long)step, what, (unsigned long)n_a,
+                (unsigned long)n_b);
+  for (k = 0; k < n_a; k++)
+    ck_assert_msg(a[k] == b[k], "step %lu: %s[%lu] is %lu kept up to date, "
+                  "%lu made anew", (unsigned long)step, what, (unsigned long)k,
+                  (unsigned long)a[k], (unsigned long)b[k]);
+}
+
+START_TEST(test_refresh_equals_made_anew)
+{
+  adem_world_def wd = adem_world_def_default();
+  adem_deposit_def d = adem_deposit_def_default();
+  adem_deposit *dep;
+  adem_world *w;
+  adem_error err;
+  size_t step, flips = 0, incremental = 0;
+  int done = 0;
+  wd.sleep = 1;
+  wd.threads = 1;
+  d.N = 80;
+  d.H = 25e-6;
+  d.seed = 5;
+  dep = adem_deposit_alloc(&wd, &d, &err);
+  ck_assert_msg(dep != NULL, "%s", err.message);
+  w = adem_deposit_world(dep);
+  for (step = 0; !done && step < 1000000; step++) {
+    size_t *awake, *boundary, *active, n_awake, n_boundary, n_active;
+    ck_assert_msg(adem_deposit_advance(dep, 1, &err) == ADEM_OK, "%s", err.message);
+    done = adem_deposit_get_progress(dep).end != ADEM_DEPOSIT_RUNNING;
+    if (w->need_rebuild)
+      continue;   /* the pair index is not current between releases */
+    flips += w->n_flipped;
+    incremental += !w->sleep_dirty && w->n_flipped > 0;
+    ck_assert_int_eq(world_sleep_refresh(w), ADEM_OK);
+    awake = copy_list(w->awake, n_awake = w->n_awake);
+    boundary = copy_list(w->boundary, n_boundary = w->n_boundary);
+    active = copy_list(w->active, n_active = w->n_active);
+    ck_assert_int_eq(world_sleep_lists(w), ADEM_OK);
+    assert_same("awake", awake, n_awake, w->awake, w->n_awake, step);
+    assert_same("boundary", boundary, n_boundary, w->boundary, w->n_boundary, step);
+    assert_same("active", active, n_active, w->active, w->n_active, step);
+    free(awake);
+    free(boundary);
+    free(active);
+  }
+  ck_assert_msg(done, "the deposition did not end");
+  /* the incremental path was taken, on many flips */
+  ck_assert_msg(incremental > 100 && flips > 200, "%lu incremental refreshes of %lu flips "
+                "in %lu steps (%lu asleep at the end, %lu wake-ups)",
+                (unsigned long)incremental, (unsigned long)flips, (unsigned long)step,
+                (unsigned long)adem_world_asleep(w), (unsigned long)adem_world_wakeups(w));
+  adem_deposit_free(dep);
+}
+END_TEST
+
+static Suite *sleep_lists_suite(void)
+{
+  Suite *s = suite_create("sleep_lists");
+  TCase *tc = tcase_create("refresh");
+  tcase_set_timeout(tc, 300);
+  tcase_add_test(tc, test_refresh_equals_made_anew);
+  suite_add_tcase(s, tc);
+  return s;
+}
+
+ADEM_TEST_MAIN(sleep_lists_suite)
