@@ -256,6 +256,12 @@ int main(int argc, char **argv)
   }
   suite_add_tcase(s, tc);
   runner = srunner_create(s);
+  /* In its own process Check sends a test's duration back packed into 32
+     bits of microseconds, and a test that ran longer than 35.8 minutes
+     (these, on a loaded machine) then ends in an error instead of its
+     verdict; run in this process, nothing is packed.  Meson's timeout
+     (tests/meson.build) still bounds the run. */
+  srunner_set_fork_status(runner, CK_NOFORK);
   {
     /* The expected failures stay out of Check's summary lines (CI adds
        those up); meson counts them as "Expected Fail". */
