@@ -728,7 +728,8 @@ adem_status adem_cells_update(adem_cells *c, size_t n, const double *x,
   for (k = 0; k < n; k++)
     if (c->moved[k] && touched_pairs_of(c, k, &n_touched, x, y, z, r))
       goto no_memory;
-  qsort(c->touched, n_touched, sizeof *c->touched, compare_pair);
+  if (n_touched > 1)   /* (none found: touched may still be NULL) */
+    qsort(c->touched, n_touched, sizeof *c->touched, compare_pair);
   /* Merge the last list's pairs of two unmoved spheres with the touched
      ones; both are sorted by (i, j) and no pair is in both. */
   while (a < c->n_pairs || b < n_touched) {

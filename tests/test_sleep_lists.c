@@ -25,7 +25,8 @@ static size_t *copy_list(const size_t *list, size_t n)
 {
   size_t *c = malloc((n ? n : 1) * sizeof *c);
   ck_assert_ptr_nonnull(c);
-  memcpy(c, list, n * sizeof *c);
+  if (n > 0)   /* (an empty list may be NULL) */
+    memcpy(c, list, n * sizeof *c);
   return c;
 }
 
