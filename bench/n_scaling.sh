@@ -27,6 +27,8 @@
 #   JOBS=2 bench/n_scaling.sh
 #   NS="1000 4000" GEOMETRIES=tall bench/n_scaling.sh   # a part
 #   EXTRA="time_limit=2e-6" OUT=/tmp/ns bench/n_scaling.sh  # a smoke test
+#   CSV_ONLY=1 NS="1000 4000" bench/n_scaling.sh   # the table of the runs
+#                                    # finished so far, running nothing
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 OUT=${OUT:-bench/results/n_scaling}
@@ -63,8 +65,10 @@ for N in $NS; do
     done
   done
 done
-echo "running ${#specs[@]} depositions, $JOBS at a time, into $OUT" >&2
-run_all "${specs[@]}"
+if [ -z "${CSV_ONLY:-}" ]; then
+  echo "running ${#specs[@]} depositions, $JOBS at a time, into $OUT" >&2
+  run_all "${specs[@]}"
+fi
 
 csv="$OUT/n_scaling.csv"
 {
