@@ -269,7 +269,11 @@ fi
 
 # --- out of memory ------------------------------------------------------------
 set +e
-if ldd "$tool" 2>/dev/null | grep -q libasan; then
+# (ldd's whole output first: 'ldd | grep -q' under pipefail fails whenever
+# grep stops reading before ldd has finished writing, a race a loaded
+# machine loses)
+libraries=$(ldd "$tool" 2>/dev/null)
+if [[ $libraries == *libasan* ]]; then
   # AddressSanitizer maps terabytes of shadow memory and cannot start under
   # ulimit -v; its allocator's own limit plays the part instead.
   ASAN_OPTIONS="$ASAN_OPTIONS:allocator_may_return_null=1:max_allocation_size_mb=400" \
