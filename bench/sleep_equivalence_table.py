@@ -8,11 +8,13 @@ whether it is within two combined standard errors and within the
 tolerances 0.005 (phi) and 0.05 (Z); and the same for each P(Z = k).
 Only runs that came to rest are used.  Also writes the table as CSV.
 
-    bench/sleep_equivalence_table.py SWEEP_DIR/summary.csv [MORE/summary.csv ...] OUT.csv
+    bench/sleep_equivalence_table.py [GROUP:]SWEEP_DIR/summary.csv [...] OUT.csv
 
 Several summaries (for example more seeds of some conditions, from a
 second sweep) are pooled; a (group, condition, seed) found twice is an
-error.
+error.  GROUP: before a summary takes only that group's rows from it
+(exact:old/summary.csv: the exact runs of a sweep whose sleeping runs
+were made again elsewhere).
 
 Needs python3 only.
 """
@@ -35,8 +37,11 @@ def main(argv):
     if len(argv) < 3:
         raise SystemExit(__doc__)
     rows, seen = [], set()
-    for path in argv[1:-1]:
+    for arg in argv[1:-1]:
+        only, path = arg.split(":", 1) if ":" in arg else (None, arg)
         for r in csv.DictReader(open(path)):
+            if only is not None and r["group"] != only:
+                continue
             key = (r["group"], float(r["U0"]), r["seed"])
             if key in seen:
                 raise SystemExit("%s: group %s, U0 = %s, seed %s is in an earlier summary"

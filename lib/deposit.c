@@ -487,24 +487,31 @@ static adem_status grow_scratch(adem_deposit *dep, size_t n)
  * The bed is every sphere joined to the substrate through a chain of
  * contacts; the others are in flight, alone or stuck together (a cluster
  * an impact knocked loose).  Sets the bed's top (the highest surface
- * point of a bed sphere, above the substrate) and the number in flight.
+ * point of a bed sphere, above the substrate) and the number in flight,
+ * and adds the last `steps` steps to the particle-steps by phase.
  */
-static void bed_and_flight(adem_deposit *dep)
+static void bed_and_flight(adem_deposit *dep, size_t steps)
 {
   const adem_world *w = dep->world;
   const adem_world_view view = adem_world_get_view(w);
   const double z_wall = adem_world_get_def(w)->z_wall;
-  size_t *root = dep->root, i;
+  size_t *root = dep->root, i, asleep = 0;
   double top = 0;
   world_contact_components(w, root);   /* the substrate is node n */
   dep->progress.in_flight = 0;
   for (i = 0; i < view.n; i++) {
-    if (root[i] == root[view.n])
+    if (root[i] == root[view.n]) {
       top = fmax(top, view.x[2][i] + view.r[i] - z_wall);
-    else
+      asleep += (size_t)adem_world_is_asleep(w, i);
+    } else {
       dep->progress.in_flight++;
+    }
   }
   dep->progress.bed_top = top;
+  dep->progress.steps_flight += (double)steps * (double)dep->progress.in_flight;
+  dep->progress.steps_bed_stepped +=
+      (double)steps * (double)(view.n - dep->progress.in_flight - asleep);
+  dep->progress.steps_bed_asleep += (double)steps * (double)asleep;
 }
 /* [/doc:bed] */
 
@@ -611,7 +618,7 @@ static adem_status check(adem_deposit *dep, adem_error *err)
   /* The bed, its top, and z_in kept top_gap above it. */
   if (grow_scratch(dep, view.n + 1))
     return adem_error_set(err, ADEM_ENOMEM, "out of memory in the deposition check");
-  bed_and_flight(dep);
+  bed_and_flight(dep, CHECK_STEPS);
   if (p->bed_top + dep->def.top_gap > p->z_in) {
     p->z_in = p->bed_top + dep->def.top_gap;
     p->z_in_moves++;
@@ -972,6 +979,9 @@ static const state_field deposit_progress_fields[] = {
   F(adem_deposit_progress, bed_top, STATE_DOUBLE, "m"),
   F(adem_deposit_progress, time, STATE_DOUBLE, "s"),
   F(adem_deposit_progress, last_event_time, STATE_DOUBLE, "s"),
+  F(adem_deposit_progress, steps_flight, STATE_DOUBLE, NULL),
+  F(adem_deposit_progress, steps_bed_stepped, STATE_DOUBLE, NULL),
+  F(adem_deposit_progress, steps_bed_asleep, STATE_DOUBLE, NULL),
   F(adem_deposit_progress, end, STATE_INT, NULL),
 };
 

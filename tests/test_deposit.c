@@ -626,6 +626,46 @@ START_TEST(test_sleep_and_wake)
 END_TEST
 
 /*
+ * Particle-steps by phase (adem_deposit_progress): counted at the checks,
+ * they add up to the particle-steps stepped (to within the sampling of a
+ * check every 100 steps); without sleeping no bed sphere sleeps, with it
+ * most of the bed's particle-steps are slept.
+ */
+START_TEST(test_phase_counts)
+{
+  int sleep;
+  for (sleep = 0; sleep <= 1; sleep++) {
+    adem_world_def wd;
+    adem_deposit_def d;
+    adem_deposit *dep;
+    adem_error err;
+    adem_deposit_progress p;
+    double stepped;
+    small_case(&wd, &d);
+    wd.threads = 1;
+    wd.sleep = sleep;
+    d.N = 60;
+    d.H = 25e-6;
+    dep = adem_deposit_alloc(&wd, &d, &err);
+    ck_assert_msg(dep != NULL, "%s", err.message);
+    run_to_end(dep);
+    p = adem_deposit_get_progress(dep);
+    stepped = adem_world_particle_steps(adem_deposit_world_const(dep));
+    ck_assert_msg(fabs(p.steps_flight + p.steps_bed_stepped - stepped) < 0.01 * stepped,
+                  "sleep = %d: %g in flight + %g bed stepped against %g stepped", sleep,
+                  p.steps_flight, p.steps_bed_stepped, stepped);
+    ck_assert(p.steps_flight > 0 && p.steps_bed_stepped > 0);
+    if (sleep)
+      ck_assert_msg(p.steps_bed_asleep > p.steps_bed_stepped, "%g asleep, %g stepped",
+                    p.steps_bed_asleep, p.steps_bed_stepped);
+    else
+      ck_assert(p.steps_bed_asleep == 0);
+    adem_deposit_free(dep);
+  }
+}
+END_TEST
+
+/*
  * A dimer in mid-air does not fall asleep: two spheres that touch, at
  * rest far above the substrate, are slow (below sleep_speed U0 for the
  * first 2.5 ms of the fall) and feel a steady force (their weight) once
@@ -852,6 +892,7 @@ static Suite *deposit_suite(void)
   tcase_add_test(runs, test_reproducible_and_thread_independent);
   tcase_add_test(runs, test_sleep_and_wake);
   tcase_add_test(runs, test_no_sleep_in_mid_air);
+  tcase_add_test(runs, test_phase_counts);
   tcase_add_test(runs, test_default_skin_changes_no_result);
   tcase_add_test(runs, test_non_adhesive_reaches_rest);
   suite_add_tcase(s, tc);

@@ -292,6 +292,9 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
     fprintf(out, "  \"wall_time\": %.3f,\n  \"particle_steps\": %.6g,\n"
                  "  \"moved_per_step\": %.6g,\n  \"particle_steps_per_second\": %.4g,\n",
             wall_time, psteps, moved, rate);
+    fprintf(out, "  \"particle_steps_by_phase\": {\"flight\": %.6g, \"bed_stepped\": %.6g, "
+                 "\"bed_asleep\": %.6g},\n", p.steps_flight, p.steps_bed_stepped,
+            p.steps_bed_asleep);
     fprintf(out, "  \"threads\": %d\n}\n", threads);
     return;
   }
@@ -338,6 +341,8 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
             (unsigned long)adem_world_asleep(w), (unsigned long)adem_world_wakeups(w));
   fprintf(out, "  particle-steps              %.4g (%.4g spheres moved per step)\n",
           psteps, moved);
+  fprintf(out, "    by phase, whole run       in flight %.4g; bed stepped %.4g, "
+               "asleep %.4g\n", p.steps_flight, p.steps_bed_stepped, p.steps_bed_asleep);
   fprintf(out, "  release height z_in         %.4g m (moved up %lu times)\n", p.z_in,
           (unsigned long)p.z_in_moves);
   fprintf(out, "  wall time                   %.1f s, %.3g particle-steps/s, %d thread(s)\n",

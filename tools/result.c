@@ -85,6 +85,9 @@ static int write_root(hid_t file, const result_contents *c)
          h5out_attr_u64(file, "threads", (unsigned long long)adem_world_get_threads(w)) ||
          h5out_attr_u64(file, "rereleased", p.rereleased) ||
          h5out_attr_double(file, "wall_time", c->wall_time) ||
+         h5out_attr_double(file, "steps_flight", p.steps_flight) ||
+         h5out_attr_double(file, "steps_bed_stepped", p.steps_bed_stepped) ||
+         h5out_attr_double(file, "steps_bed_asleep", p.steps_bed_asleep) ||
          h5out_attr_double(file, "Ad", adem_deposit_adhesion_number(c->world,
                                                                      c->deposit));
 }

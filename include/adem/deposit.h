@@ -181,6 +181,12 @@ typedef struct adem_deposit_progress {
                                   substrate, m */
   double time;                 /* simulated time, s */
   double last_event_time;      /* last contact made, broken or at a limit, s */
+  /* Particle-steps by phase, over the whole run (resumes included),
+     counted at each bookkeeping check for the steps since the one before:
+     a sphere in flight (not joined to the substrate), one of the bed that
+     was stepped (every bed sphere with sleep = 0, the awake ones with
+     sleep = 1), and one of the bed that slept (not stepped). */
+  double steps_flight, steps_bed_stepped, steps_bed_asleep;
   adem_deposit_end end;        /* ADEM_DEPOSIT_RUNNING until done */
 } adem_deposit_progress;
 

@@ -318,7 +318,9 @@ class adem_deposit_progress(Structure):
                 ("z_in_moves", c_size_t), ("redraws", c_size_t),
                 ("in_flight", c_size_t), ("z_in", c_double),
                 ("bed_top", c_double), ("time", c_double),
-                ("last_event_time", c_double), ("end", c_int)]
+                ("last_event_time", c_double), ("steps_flight", c_double),
+                ("steps_bed_stepped", c_double), ("steps_bed_asleep", c_double),
+                ("end", c_int)]
 
 
 # packing.h

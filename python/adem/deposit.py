@@ -43,7 +43,9 @@ class Progress:
 
     Attributes: released, left, rereleased, reflected, z_in_moves,
     redraws, in_flight (counts); z_in, bed_top (m); time,
-    last_event_time (s); end (its name: "running", "at rest (quiet)",
+    last_event_time (s); steps_flight, steps_bed_stepped, steps_bed_asleep
+    (particle-steps by phase: in flight, of the bed stepped, of the bed
+    asleep); end (its name: "running", "at rest (quiet)",
     ...); running (bool); is_packing (the run came to rest); steps (time
     steps so far); N (spheres to release); n (spheres in the world);
     contacts (contacts in contact, the wall's included).

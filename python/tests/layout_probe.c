@@ -138,6 +138,9 @@ int main(void)
   FIELD(adem_deposit_progress, in_flight); FIELD(adem_deposit_progress, z_in);
   FIELD(adem_deposit_progress, bed_top); FIELD(adem_deposit_progress, time);
   FIELD(adem_deposit_progress, last_event_time);
+  FIELD(adem_deposit_progress, steps_flight);
+  FIELD(adem_deposit_progress, steps_bed_stepped);
+  FIELD(adem_deposit_progress, steps_bed_asleep);
   FIELD(adem_deposit_progress, end);
 
   SIZE(adem_packing_box);
