@@ -865,7 +865,7 @@ MODEL_DEFAULTS = ["`rho = 2500`", "`r_p = 1e-6`", "`w = 0.030`",
                   "`alpha_n = 0.4`", "`wall_w = -1`",
                   "`rest_energy_fraction = 1e-6`", "`rest_in_flight = 0.01`",
                   "`seed = 1`", "`sleep = 0`", "`sleep_speed = 0.05`",
-                  "`sleep_force = 0.05`", "`sleep_window = 10`"]
+                  "`sleep_force = 0.05`", "`sleep_window = 20`"]
 
 
 def _default_key(text):

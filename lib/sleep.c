@@ -36,13 +36,11 @@
  *
  * A sleeping sphere wakes when a contact of it with an awake sphere is
  * made, breaks or slips, or when the force or the torque on it moves more
- * than those thresholds away from what it felt when it fell asleep.  An
- * event (a contact made, broken or slipped) wakes the sleeping spheres it
- * touches with it, one layer: the contact network has changed there.  A
- * force change wakes the sphere alone: the spheres it touches are on the
- * boundary from the next step, their forces summed every step, and they
- * wake by the same test if its motion moves them.  Pairs of one awake and
- * one sleeping sphere are evaluated every step.
+ * than those thresholds away from what it felt when it fell asleep; the
+ * sleeping
+ * spheres it touches wake with it (one layer: a wake-up spreads further
+ * only through the same tests).  Pairs of one awake and one sleeping
+ * sphere are evaluated every step.
  *
  * Lists: which particles are awake, which slots have an awake particle
  * (the only ones evaluated), and which sleeping particles have such a slot
@@ -267,7 +265,7 @@ void world_sleep_wake(adem_world *w, size_t p)
   if (!w->sleep[p].asleep)
     return;
   wake_one(w, p);
-  /* its sleeping contacts wake with it (an event, or the caller) */
+  /* its sleeping contacts wake with it */
   if (!w->need_rebuild) {
     for (e = w->csr_start[p]; e < w->csr_start[p + 1]; e++) {
       size_t q = partner(w, e);
@@ -319,13 +317,10 @@ void world_sleep_update(adem_world *w)
     double F[3], T[3];
     if (!z->asleep)
       continue;   /* woken already, as a contact of another */
-    if (z->event) {
-      world_sleep_wake(w, q);   /* and its sleeping contacts */
-    } else {
-      sleeper_force(w, q, F, T);
-      if (dist2(F, z->F_ref) > w->sleep_F2 || dist2(T, z->T_ref) > w->sleep_T2)
-        wake_one(w, q);         /* alone: its contacts are tested likewise */
-    }
+    sleeper_force(w, q, F, T);
+    if (z->event || dist2(F, z->F_ref) > w->sleep_F2 ||
+        dist2(T, z->T_ref) > w->sleep_T2)
+      world_sleep_wake(w, q);
     z->event = 0;
   }
   for (a = 0; a < w->n_awake; a++) {

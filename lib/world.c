@@ -57,7 +57,7 @@ adem_world_def adem_world_def_default(void)
   d.sleep = 0;
   d.sleep_speed = 0.05;       /* [decided here]: doc chapter 7 */
   d.sleep_force = 0.05;
-  d.sleep_window = 10;
+  d.sleep_window = 20;
   return d;
 }
 

@@ -692,7 +692,7 @@ START_TEST(test_no_sleep_in_mid_air)
   ck_assert_int_eq(adem_world_add(w, x2, zero, NULL, r, &err), ADEM_OK);
   ck_assert_int_eq(adem_world_add(w, x3, zero, NULL, r, &err), ADEM_OK);
   ck_assert_int_eq(adem_world_add(w, x4, zero, NULL, r, &err), ADEM_OK);
-  /* 80 sleep windows of the defaults (10 contact times each) */
+  /* 40 sleep windows of the defaults (20 contact times each) */
   for (k = 0; k < 40; k++)
     ck_assert_int_eq(adem_integrate_run(w, 1000, &err), ADEM_OK);
   view = adem_world_get_view(w);

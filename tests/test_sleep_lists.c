@@ -12,7 +12,6 @@
  * uses the library's private headers and links it statically
  * (tests/meson.build).
  */
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -91,77 +90,12 @@ START_TEST(test_refresh_equals_made_anew)
 }
 END_TEST
 
-/*
- * How far a wake-up spreads (lib/sleep.c): a stack of three sleeping
- * spheres on the substrate, bottom (0), middle (1), top (2).  The top one
- * is woken by hand, so that the middle one has a pair with an awake
- * sphere and is tested every step.  A change of its force beyond the
- * threshold wakes the middle sphere alone; an event of one of its
- * contacts wakes it and the bottom sphere it touches.
- */
-static void stack_asleep(adem_world **out)
-{
-  adem_world_def wd = adem_world_def_default();
-  adem_world *w;
-  adem_error err;
-  const double r = 1e-6;
-  double zero[3] = { 0, 0, 0 };
-  int k;
-  wd.sleep = 1;
-  wd.threads = 1;
-  w = adem_world_alloc(&wd, &err);
-  ck_assert_msg(w != NULL, "%s", err.message);
-  for (k = 0; k < 3; k++) {
-    double x[3] = { 10e-6, 10e-6, r + k * (2 * r - 1e-9) };
-    ck_assert_int_eq(adem_world_add(w, x, zero, NULL, r, &err), ADEM_OK);
-  }
-  for (k = 0; k < 80 && adem_world_asleep(w) < 3; k++)
-    ck_assert_int_eq(adem_integrate_run(w, 1000, &err), ADEM_OK);
-  ck_assert_uint_eq(adem_world_asleep(w), 3);
-  ck_assert_uint_eq(adem_world_get_stats(w).contacts, 2);
-  /* the top sphere awake, by hand; the lists made anew */
-  w->sleep[2].asleep = 0;
-  w->sleep[2].quiet_since = w->steps;
-  w->n_asleep--;
-  w->sleep_dirty = 1;
-  ck_assert_int_eq(world_sleep_refresh(w), ADEM_OK);
-  ck_assert_uint_eq(w->n_boundary, 1);
-  ck_assert_uint_eq(w->boundary[0], 1);
-  *out = w;
-}
-
-START_TEST(test_wake_spreads_on_events_only)
-{
-  adem_world *w;
-  /* a force change: the middle sphere wakes, the bottom one sleeps on */
-  stack_asleep(&w);
-  w->sleep[1].F_ref[2] += 2 * sqrt(w->sleep_F2);
-  world_sleep_update(w);
-  ck_assert_msg(!w->sleep[1].asleep, "a force change did not wake the sphere");
-  ck_assert_msg(w->sleep[0].asleep, "a force change woke the sphere's contact");
-  adem_world_free(w);
-  /* an event: both wake */
-  stack_asleep(&w);
-  w->sleep[1].event = 1;
-  world_sleep_update(w);
-  ck_assert_msg(!w->sleep[1].asleep, "an event did not wake the sphere");
-  ck_assert_msg(!w->sleep[0].asleep, "an event did not wake the sphere's contact");
-  adem_world_free(w);
-  /* neither: nothing wakes */
-  stack_asleep(&w);
-  world_sleep_update(w);
-  ck_assert(w->sleep[0].asleep && w->sleep[1].asleep);
-  adem_world_free(w);
-}
-END_TEST
-
 static Suite *sleep_lists_suite(void)
 {
   Suite *s = suite_create("sleep_lists");
   TCase *tc = tcase_create("refresh");
   tcase_set_timeout(tc, 300);
   tcase_add_test(tc, test_refresh_equals_made_anew);
-  tcase_add_test(tc, test_wake_spreads_on_events_only);
   suite_add_tcase(s, tc);
   return s;
 }

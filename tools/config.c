@@ -81,7 +81,7 @@ static const key_def keys[] = {
   { "sleep", T_INT, F(world.sleep), "", "1: settled spheres sleep (not moved; pairs of two sleepers not evaluated; one thread); 0: every sphere stepped (0)", NULL },
   { "sleep_speed", T_DOUBLE, F(world.sleep_speed), "", "a sphere may sleep below this speed (and spin times radius), as a fraction of U0 (0.05)", NULL },
   { "sleep_force", T_DOUBLE, F(world.sleep_force), "", "a sleeping sphere wakes when its force changes by this fraction of the pull-off force F_C, or its torque by this times F_C r_p (0.05)", NULL },
-  { "sleep_window", T_DOUBLE, F(world.sleep_window), "", "quiet time before a sphere sleeps, in contact times T (10)", NULL },
+  { "sleep_window", T_DOUBLE, F(world.sleep_window), "", "quiet time before a sphere sleeps, in contact times T (20)", NULL },
   { "seed", T_ULONG, F(deposit.seed), "", "seed of the random generator (1)", NULL },
   { "skin", T_DOUBLE, F(world.skin), "m", "Verlet skin of the pair list; 0: 0.1 r_p, 0.2 r_p with sleep=1 (the skin changes no result, only the cost)", NULL },
   { "threads", T_INT, F(world.threads), "", "OpenMP threads; 0: OpenMP's default; results do not depend on it", NULL },

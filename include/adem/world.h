@@ -86,8 +86,7 @@ typedef struct adem_world_def {
      longer moved, and a contact between two sleeping spheres is no
      longer evaluated.  It wakes when the force on it moves sleep_force
      F_C away from its force when it fell asleep, or one of its contacts
-     is made, breaks or slips; on such an event its sleeping contacts
-     wake with it. */
+     is made, breaks or slips; its sleeping contacts wake with it. */
   int sleep;                /* 1: sleeping on (steps then run on one thread);
                                0: every sphere is stepped. Default 0 */
   double sleep_speed;       /* speed threshold as a fraction of U0, > 0.
@@ -99,7 +98,7 @@ typedef struct adem_world_def {
   double sleep_window;      /* quiet time before a sphere sleeps, in contact
                                times T (doc/model.md §7: the smaller of the
                                zero-load oscillation period and the Hertz
-                               time), > 0. Default 10 */
+                               time), > 0. Default 20 */
 } adem_world_def;
 /* [/doc:world-def] */
 
