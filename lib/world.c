@@ -301,6 +301,8 @@ adem_status adem_world_set_threads(adem_world *world, int threads,
 
 int adem_world_get_threads(const adem_world *world)
 {
+  if (world->def.sleep)
+    return 1;
   if (world->def.threads > 0)
     return world->def.threads;
 #ifdef _OPENMP

@@ -134,9 +134,10 @@ ADEM_API void adem_world_free(adem_world *world);
 ADEM_API adem_status adem_world_set_threads(adem_world *world, int threads,
                                             adem_error *err);
 
-/* The number of threads a step uses: the one set, or for 0 OpenMP's
-   default (omp_get_max_threads(): OMP_NUM_THREADS, else the cores); 1 in a
-   build without OpenMP. */
+/* The number of threads a step uses: 1 with sleep = 1 (sleeping steps on
+   one thread); otherwise the one set, or for 0 OpenMP's default
+   (omp_get_max_threads(): OMP_NUM_THREADS, else the cores); 1 in a build
+   without OpenMP. */
 ADEM_API int adem_world_get_threads(const adem_world *world);
 
 /* The definition the world was made with, dt resolved (never 0). */
