@@ -439,10 +439,18 @@ agg=small.results/aggregate.csv
 header=$(head -1 "$sum")
 missing=
 for col in case group N U0 H L seed r_p w rebound restructure Ad end packing phi Z P_Z0 P_Z12 phi_bed Z_bed released left \
-           held steps time wall_time adem_version status; do
+           held steps time wall_time moved_per_step steps_flight steps_bed_stepped steps_bed_asleep \
+           adem_version status; do
   [[ ",$header," == *",$col,"* ]] || missing="$missing $col"
 done
 [ -z "$missing" ] && pass "summary.csv has every column asked for" || fail "summary.csv lacks$missing"
+# the particle-steps by phase of a finished case: numbers, in flight > 0
+phase=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i }
+                 NR == 2 { print $col["steps_flight"], $col["steps_bed_stepped"], $col["moved_per_step"] }' "$sum")
+read -r fl bed moved <<<"$phase"
+awk -v a="$fl" -v b="$bed" -v m="$moved" 'BEGIN { exit !(a > 0 && b > 0 && m > 0) }' \
+  && pass "summary.csv: particle-steps by phase of a finished case ($phase)" \
+  || fail "summary.csv: particle-steps by phase '$phase'"
 [[ ",$header," != *",output,"* && ",$header," != *",checkpoint,"* ]] \
   && pass "summary.csv: no per-case paths" || fail "summary.csv has output or checkpoint"
 [ "$(column "$sum" case)" = "0000 0001 0002 0003 " ] && pass "summary: case ids" \

@@ -292,8 +292,8 @@ static void print_summary(FILE *out, const run_config *cfg, const adem_deposit *
     fprintf(out, "  \"wall_time\": %.3f,\n  \"particle_steps\": %.6g,\n"
                  "  \"moved_per_step\": %.6g,\n  \"particle_steps_per_second\": %.4g,\n",
             wall_time, psteps, moved, rate);
-    fprintf(out, "  \"particle_steps_by_phase\": {\"flight\": %.6g, \"bed_stepped\": %.6g, "
-                 "\"bed_asleep\": %.6g},\n", p.steps_flight, p.steps_bed_stepped,
+    fprintf(out, "  \"steps_flight\": %.6g,\n  \"steps_bed_stepped\": %.6g,\n"
+                 "  \"steps_bed_asleep\": %.6g,\n", p.steps_flight, p.steps_bed_stepped,
             p.steps_bed_asleep);
     fprintf(out, "  \"threads\": %d\n}\n", threads);
     return;

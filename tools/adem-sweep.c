@@ -199,6 +199,9 @@ static void print_help(void)
     "                      Z, P_Z0 ... P_Z12 (the last is Z >= 12), phi_bed and\n"
     "                      Z_bed (the whole bed, not the slab), released,\n"
     "                      left, held, steps, time (simulated, s), wall_time (s),\n"
+    "                      moved_per_step (spheres stepped per step), the\n"
+    "                      particle-steps by phase steps_flight,\n"
+    "                      steps_bed_stepped and steps_bed_asleep,\n"
     "                      adem_version, adem_commit (the commit of the adem that\n"
     "                      ran the case), status (done, failed or pending)\n"
     "  aggregate.csv       one row per group and condition: the keys that vary,\n"
@@ -1178,7 +1181,8 @@ static const char *const result_columns[] = {
   "Ad", "end", "packing", "phi", "Z", "P_Z0", "P_Z1", "P_Z2", "P_Z3", "P_Z4", "P_Z5",
   "P_Z6", "P_Z7", "P_Z8", "P_Z9", "P_Z10", "P_Z11", "P_Z12", "phi_bed", "Z_bed",
   "released", "left",
-  "held", "steps", "time", "wall_time", "adem_version", "adem_commit", "status"
+  "held", "steps", "time", "wall_time", "moved_per_step", "steps_flight",
+  "steps_bed_stepped", "steps_bed_asleep", "adem_version", "adem_commit", "status"
 };
 #define N_RESULT_COLUMNS (sizeof result_columns / sizeof result_columns[0])
 static const char *const summary_text_columns[] = { "case", "group", "end",
