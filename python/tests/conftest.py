@@ -19,3 +19,27 @@ def test_pair():
         b = adem.Material(E=2.385e8, nu=0.21, rho=1870)
         return adem.pair(1.385e-6, 0.917e-6, adem.Material(), b, w)
     return make
+
+
+def pytest_sessionstart(session):
+    """Stops the session at once if a ctypes struct's size differs from the
+    C one (test_layout.py then says which field): every other test would
+    call the library with the wrong struct, and may hang rather than fail."""
+    import subprocess
+    from adem import _lib
+    path = os.environ.get("ADEM_LAYOUT_PROBE")
+    if not path:
+        return
+    out = subprocess.run([path], check=True, capture_output=True, text=True).stdout
+    wrong = []
+    for line in out.splitlines():
+        kind, name, value = line.split()
+        if kind == "size" and name in _lib.STRUCTS:
+            import ctypes
+            if ctypes.sizeof(_lib.STRUCTS[name]) != int(value):
+                wrong.append("%s is %d bytes in adem/_lib.py, %s in C"
+                             % (name, ctypes.sizeof(_lib.STRUCTS[name]), value))
+    if wrong:
+        pytest.exit("the ctypes declarations do not match include/adem/*.h: "
+                    + "; ".join(wrong) + " (python/tests/test_layout.py "
+                    "names the fields)", returncode=1)
