@@ -22,6 +22,15 @@
 #   OUT             where the runs write (default: a new /tmp/adem-vs-lammps.*)
 #   LAMMPS_DIR      reuse the LAMMPS run in this directory instead of running
 #                   it again (it must hold screen.txt and time.txt)
+#   LAMMPS          wheel (default: the newest release, PyPI's lammps
+#                   2025.7.22.4.0 with the mpich wheel it needs, installed
+#                   once into the virtual environment $LAMMPS_VENV, default
+#                   ~/.cache/adem-bench-lammps; not a dependency of adem) or
+#                   debian (Debian's lammps package, 29 Sep 2021, installed if
+#                   missing).  in.table_s2 is run with -var release 2025 or
+#                   2021: the 2025 release refuses tsuji damping with jkr and
+#                   gets viscoelastic damping and sds twisting instead
+#                   (in.table_s2 says how they are made equal to adem's)
 #   SKIP_LAMMPS=1, SKIP_ADEM=1   run only one side
 #   THREADS2=0      skip adem's second run on 2 OpenMP threads (default: run
 #                   it, and print the speed-up; it needs both cores free)
@@ -88,21 +97,39 @@ need_pkg /usr/bin/time time
 
 # ------------------------------------------------------------------ LAMMPS
 lmp_wall=""; lmp_loop=""; lmp_rss=""; lmp_cpu=""; lmp_cmd=""; lmp_pid=""
+LAMMPS=${LAMMPS:-wheel}
+LAMMPS_VENV=${LAMMPS_VENV:-$HOME/.cache/adem-bench-lammps}
+case $LAMMPS in
+  wheel) LMP=$LAMMPS_VENV/bin/lmp; RELEASE=2025 ;;
+  debian) LMP=lmp; RELEASE=2021 ;;
+  *) echo "run.sh: LAMMPS=$LAMMPS: use wheel or debian" >&2; exit 2 ;;
+esac
+need_lammps() {
+  if [ "$LAMMPS" = debian ]; then
+    need_pkg lmp lammps
+  elif [ ! -x "$LMP" ]; then
+    echo "run.sh: installing PyPI's lammps 2025.7.22.4.0 and mpich into $LAMMPS_VENV" >&2
+    python3 -m venv "$LAMMPS_VENV" &&
+      "$LAMMPS_VENV/bin/pip" install -q lammps==2025.7.22.4.0 mpich ||
+      { echo "run.sh: could not install the lammps wheel into $LAMMPS_VENV" >&2; exit 1; }
+  fi
+}
 run_lammps() {
   (cd "$lmp_dir" && OMP_NUM_THREADS=1 /usr/bin/time -v -o time.txt \
-     lmp -in "$here/in.table_s2" -var nrelease "$NRELEASE" -var seed "$SEED" \
-         -var substrate "$SUBSTRATE" -log log.lammps > screen.txt 2>&1)
+     "$LMP" -in "$here/in.table_s2" -var nrelease "$NRELEASE" -var seed "$SEED" \
+         -var substrate "$SUBSTRATE" -var release "$RELEASE" -log log.lammps > screen.txt 2>&1)
 }
 start_lammps() {
   if [ "${SKIP_LAMMPS:-0}" != 1 ]; then
-    need_pkg lmp lammps
+    need_lammps
+    echo "run.sh: LAMMPS: $("$LMP" -h | sed -n 's/^Large-scale Atomic.Molecular Massively Parallel Simulator - //p' | head -n 1) ($LMP)" >&2
     if [ -n "${LAMMPS_DIR:-}" ]; then
       lmp_dir=$LAMMPS_DIR
       lmp_cmd="(reused $LAMMPS_DIR)"
     else
       lmp_dir=$OUT/lammps
       mkdir -p "$lmp_dir"
-      lmp_cmd="cd $lmp_dir && OMP_NUM_THREADS=1 /usr/bin/time -v -o time.txt lmp -in $here/in.table_s2 -var nrelease $NRELEASE -var seed $SEED -var substrate $SUBSTRATE -log log.lammps > screen.txt"
+      lmp_cmd="cd $lmp_dir && OMP_NUM_THREADS=1 /usr/bin/time -v -o time.txt $LMP -in $here/in.table_s2 -var nrelease $NRELEASE -var seed $SEED -var substrate $SUBSTRATE -var release $RELEASE -log log.lammps > screen.txt"
       echo "run.sh: LAMMPS: $lmp_cmd" >&2
       if [ "${SIDE_BY_SIDE:-0}" = 1 ]; then
         echo "run.sh: SIDE_BY_SIDE=1: LAMMPS runs on one core while adem runs on the other" >&2
