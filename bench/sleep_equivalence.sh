@@ -3,7 +3,7 @@
 # doc chapter 7) statistically the same as exact stepping (sleep=0)?
 #
 # Cases: U0 = 0.5, 2 and 10 m/s at w = 30 mJ/m^2, and w = 0.1 mJ/m^2 at
-# U0 = 1 m/s; N = 1000, L = 20 r_p, SEEDS seeds (default 5) each, with
+# U0 = 1 m/s; N = 1000, L = 20 r_p, SEEDS seeds (default 10) each, with
 # sleep off and on.  For each case it prints the means and standard
 # errors of phi and Z and the difference of the means against two
 # combined standard errors and against the tolerances 0.005 (phi) and
@@ -11,12 +11,14 @@
 # stepping at dt = T/100 against the default T/50 (same seeds).  Writes
 # $OUT/sleep_equivalence.csv, one row per run.
 #
-#   SEEDS=5 JOBS=2 bench/sleep_equivalence.sh
+#   JOBS=2 bench/sleep_equivalence.sh   # 10 seeds: five did not resolve
+#                                       # sleeping's Z shift at 0.5 m/s (doc
+#                                       # chapter 7)
 #   EXTRA="N=60 H=25e-6" SEEDS=2 OUT=/tmp/se bench/sleep_equivalence.sh  # a smoke test
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 OUT=${OUT:-bench/results/sleep_equivalence}
-SEEDS=${SEEDS:-5}
+SEEDS=${SEEDS:-10}
 EXTRA=${EXTRA:-}   # more key=value for every run (a smaller smoke test)
 mkdir -p "$OUT"
 cases=("w30_U0.5:U0=0.5" "w30_U2:U0=2" "w30_U10:U0=10" "w0.1_U1:U0=1 w=1e-4")
