@@ -16,7 +16,9 @@ JOBS=${JOBS:-$(nproc)}
 # wall_s user_s sys_s" of its last process).  Already finished runs are
 # kept; a run that was stopped (killed, or the machine went down) continues
 # from its last checkpoint, NAME.ckpt.h5, written every
-# ADEM_CHECKPOINT_SECONDS (300) of wall time.
+# ADEM_CHECKPOINT_SECONDS (300) of wall time; each such resume adds a line
+# to NAME.resumed, since NAME.time (and the JSON's wall_time and
+# moved_per_step) then cover only the last process.
 run_all() {
   local spec name commit
   commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
@@ -31,6 +33,7 @@ run_all() {
     start=$(date +%s)
     if [ -s "$out.ckpt.h5" ]; then
       run=(--resume "$out.ckpt.h5" threads=1 checkpoint_seconds=$CKPT_S)
+      date -u +%FT%TZ >> "$out.resumed"
     else
       run=($args threads=1 checkpoint_seconds=$CKPT_S)
     fi

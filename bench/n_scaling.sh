@@ -72,13 +72,15 @@ fi
 
 csv="$OUT/n_scaling.csv"
 {
-  echo "geometry,N,L_over_r_p,mode,packing,phi,Z,steps,moved_per_step,cpu_s,wall_s,cpu_s_per_sphere,adem_commit"
+  echo "geometry,N,L_over_r_p,mode,packing,phi,Z,steps,moved_per_step,cpu_s,wall_s,cpu_s_per_sphere,adem_commit,resumed"
   for spec in "${specs[@]}"; do
     name=${spec%%:*}; f="$OUT/$name.json"
     [ -s "$f" ] && [ -s "$OUT/$name.time" ] || continue
     g=${name%%_*}; rest=${name#*_N}; N=${rest%%_*}; mode=${rest#*_}
     packing=$(sed -n 's/^ *"packing": *\([a-z]*\),*$/\1/p' "$f")
     commit=$(cat "$OUT/$name.commit" 2>/dev/null || echo unknown)
+    # resumed > 0: cpu_s, wall_s and moved_per_step are of the last process only
+    resumed=$( [ -f "$OUT/$name.resumed" ] && grep -c . "$OUT/$name.resumed" || echo 0)
     read -r _ wall user sys < "$OUT/$name.time"
     cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.2f", u + s }')
     Lr=$(awk -v n="$N" 'BEGIN { printf "%g", 20 * sqrt(n / 1000) }')
@@ -86,10 +88,10 @@ csv="$OUT/n_scaling.csv"
       [ "$g" = base ] || [ "$g" = "$geo" ] || continue
       [ "$g" = base ] && ! [[ " $GEOMETRIES " == *" $geo "* ]] && continue
       L=$([ "$geo" = tall ] && echo 20 || echo "$Lr")
-      printf '%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n' "$geo" "$N" "$L" "$mode" "$packing" \
+      printf '%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n' "$geo" "$N" "$L" "$mode" "$packing" \
         "$(json_value "$f" phi)" "$(json_value "$f" Z)" "$(json_value "$f" steps)" \
         "$(json_value "$f" moved_per_step)" "$cpu" "$wall" \
-        "$(awk -v c="$cpu" -v n="$N" 'BEGIN { printf "%.4g", c / n }')" "$commit"
+        "$(awk -v c="$cpu" -v n="$N" 'BEGIN { printf "%.4g", c / n }')" "$commit" "$resumed"
     done
   done
 } > "$csv"
@@ -98,8 +100,9 @@ echo "# time-to-solution against N (seed 1, one thread; processor time of one pr
 echo "# command: NS=\"$NS\" GEOMETRIES=\"$GEOMETRIES\" bench/n_scaling.sh   (adem $("$DEPOSIT" -V | awk '{print $3}'), $(uname -n), $(date -u +%F))"
 column -s, -t < "$csv"
 echo
-echo "# growth exponent b of cpu_s ~ N^b (least squares on log-log), per geometry and mode"
-awk -F, 'NR > 1 { k = $1 " " $4; n[k]++; x = log($2); y = log($10);
+echo "# growth exponent b of cpu_s ~ N^b (least squares on log-log), per geometry and mode,"
+echo "# over the runs that were not resumed (resumed = 0: their cpu_s is the whole run's)"
+awk -F, 'NR > 1 && $14 == 0 { k = $1 " " $4; n[k]++; x = log($2); y = log($10);
                   sx[k] += x; sy[k] += y; sxx[k] += x * x; sxy[k] += x * y; lo[k] = lo[k] ? lo[k] : $2; hi[k] = $2 }
   END { for (k in n) if (n[k] > 1) {
           b = (n[k] * sxy[k] - sx[k] * sy[k]) / (n[k] * sxx[k] - sx[k] * sx[k]);
