@@ -224,10 +224,10 @@ int main(int argc, char **argv)
     size_t N = adem_world_get_view(w).n;
     double ps = (double)N * (double)steps / (t1 - t0);
     long rss = peak_rss_kb();
-    printf("%8lu %3d %7lu %9.3f %12.4g %9.1f %6.3f %9ld %8.0f\n", (unsigned long)N,
+    printf("%8lu %3d %7lu %9.3f %12.4g %9.1f %6.3f %9ld %8.0f %6.3f\n", (unsigned long)N,
            threads, (unsigned long)steps, t1 - t0, ps, 1e9 / ps,
            (2.0 * (double)stats.contacts + (double)stats.wall_contacts) / (double)N,
-           rss, 1024.0 * (double)rss / (double)N);
+           rss, 1024.0 * (double)rss / (double)N, (double)stats.pairs / (double)N);
   }
   adem_world_free(w);
   free(x);

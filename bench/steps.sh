@@ -21,7 +21,7 @@ if [ ! -s "$packing" ]; then
   [ -s "$packing" ] || "$DEPOSIT" -q -o "$packing" > /dev/null
 fi
 echo "# bench/steps.sh on $packing, $STEPS timed steps, order $ORDER; adem $("$DEPOSIT" --version | awk '{print $3}')"
-echo "#        N thr   steps    wall_s particle-st/s   ns/p-st Z_ends  RSS_kB   B/part"
+echo "#        N thr   steps    wall_s particle-st/s   ns/p-st Z_ends  RSS_kB   B/part pairs/part"
 for K in 1 3 10; do
   for threads in 1 2; do
     "$ADEM_BUILD_DIR/bench/bench_steps" "$packing" "$K" "$STEPS" "$threads" "$ORDER"

@@ -12,6 +12,10 @@
  *              adds its wall contact and gravity            (parallel over particles)
  *   6. kick    v += F dt/(2m),  Omega += T dt/(2I)
  *
+ * Steps 4-6 are interleaved (eval_gather_range()): a particle is summed
+ * and kicked as soon as its last slot is evaluated, while the slots are
+ * still in the cache.
+ *
  * On several threads a whole adem_integrate_run() is one parallel region
  * (run_threaded()), with barriers between the steps that read what other
  * threads wrote; each thread kicks, drifts, sums and kicks again its own
@@ -119,59 +123,41 @@ static void thread_range(long n, long *lo, long *hi)
 }
 
 /*
- * Step 4 on items [lo, hi) of the pair list, events added into *ev.
+ * Step 4 on slots [first, last) of the pair list, events added into *ev.
  * dt = 0 evaluates without advancing histories.
  *
  * The slots go BLOCK at a time through contact_block.c, which runs the
- * laws on several contacts at once; an item is a block.  Built with
- * -DADEM_NO_BLOCKS, the library runs instead the loop below on one slot
- * (item) at a time: the reference that the blocked loop is tested against
- * (tests/meson.build), with the same results to the last bit.
+ * laws on several contacts at once.  Built with -DADEM_NO_BLOCKS, the
+ * library runs instead the loop below on one slot at a time: the
+ * reference that the blocked loop is tested against (tests/meson.build),
+ * with the same results to the last bit.
  */
-static inline void eval_range(adem_world *w, long lo, long hi, double dt,
+static inline void eval_slots(adem_world *w, size_t first, size_t last, double dt,
                               world_events *ev)
 {
+  /* counted here, where they can stay in registers */
+  world_events slot_ev = { 0, 0, 0 };
+  size_t k;
 #ifndef ADEM_NO_BLOCKS
-  long q;
-  for (q = lo; q < hi; q++) {
-    /* counted here, where they can stay in registers */
-    world_events block_ev = { 0, 0, 0 };
-    long last = (q + 1) * BLOCK;
-    world_eval_block(w, q * BLOCK, last < (long)w->n_slots ? last : (long)w->n_slots,
-                     dt, &block_ev);
-    ev->made += block_ev.made;
-    ev->broken += block_ev.broken;
-    ev->slips += block_ev.slips;
-  }
+  for (k = first; k < last; k += BLOCK)
+    world_eval_block(w, (long)k, (long)(k + BLOCK < last ? k + BLOCK : last), dt,
+                     &slot_ev);
 #else
-  long k;
-  for (k = lo; k < hi; k++) {
+  for (k = first; k < last; k++) {
     world_slot *s = &w->slots[k];
-    double d[3], reach, dist, dist2 = world_slot_separation(w, s, d, &reach);
+    double d[3], reach, dist,
+           dist2 = world_slot_separation(w, s, d, &reach);
     if (dist2 < 0)
       continue;   /* apart and not bonded */
     dist = sqrt(dist2);
     if (!(dist > 0))
       continue;   /* coincident centres: no normal; the instability check reports it */
-    world_eval_pair(w, s, d, dist, dt, ev);
+    world_eval_pair(w, s, d, dist, dt, &slot_ev);
   }
 #endif
-}
-
-/* How many items eval_range() has: blocks, or slots with -DADEM_NO_BLOCKS. */
-static long eval_items(const adem_world *w)
-{
-#ifndef ADEM_NO_BLOCKS
-  return ((long)w->n_slots + BLOCK - 1) / BLOCK;
-#else
-  return (long)w->n_slots;
-#endif
-}
-
-/* Step 4 on one thread (run_threaded() shares it out on several). */
-ADEM_HOT static void eval_pairs(adem_world *w, double dt, world_events *total)
-{
-  eval_range(w, 0, eval_items(w), dt, total);
+  ev->made += slot_ev.made;
+  ev->broken += slot_ev.broken;
+  ev->slips += slot_ev.slips;
 }
 
 /*
@@ -222,27 +208,63 @@ static inline void gather_particle(adem_world *w, const world_slot *slots,
   }
 }
 
+/* Slots evaluated between two looks for particles they complete. */
+#define CHUNK_SLOTS (4 * BLOCK)
+
+/* [doc:eval-gather] */
 /*
- * Step 5 on particles [lo, hi); then, if kick is set, step 6 on the same
- * particles, whose forces it has just summed (nothing in step 5 reads a
- * velocity after the particle's own wall contact).
+ * Steps 4 and 5 (and 6 if kick is set) on particles [lo, hi) and the
+ * slots of the pair list whose i is among them, interleaved: a few blocks
+ * of slots, then every particle whose slots are now all evaluated --
+ * particle p's slots are those of i = p and those of i < p with j = p,
+ * all below slot_start[p + 1] -- while what those slots wrote is still in
+ * the cache.  In a large world the pair list is far larger than the
+ * cache, and a force sum after a whole pass over it read each slot from
+ * memory again.  Each particle still sums its own slots in slot order, so
+ * the result is the same, bit for bit.
+ *
+ * The kick of step 6 changes p's velocity while later slots are being
+ * evaluated; none of them reads it, since their i and j are above p.
+ *
+ * With defer set (a thread's share of a parallel step), a particle with a
+ * partner below lo, whose slot another thread evaluates, is left out: the
+ * caller sums it after a barrier (gather_deferred()).
  */
-static inline void gather_range(adem_world *w, double dt, int kick, long lo, long hi,
-                                world_events *ev)
+static inline void eval_gather_range(adem_world *w, double dt, int kick, long lo,
+                                     long hi, int defer, world_events *ev)
 {
   const world_slot *slots = w->slots;
   const size_t *csr_start = w->csr_start, *csr_entry = w->csr_entry;
-  long p;
-  for (p = lo; p < hi; p++)
-    gather_particle(w, slots, csr_start, csr_entry, dt, p, ev);
-  if (kick)
-    kick_range(w, 0.5 * dt, lo, hi);
+  const size_t *slot_start = w->slot_start, *low_partner = w->low_partner;
+  size_t k = slot_start[lo], k_hi = slot_start[hi];
+  long p = lo;
+  for (;;) {
+    size_t end = k + CHUNK_SLOTS < k_hi ? k + CHUNK_SLOTS : k_hi;
+    long run = p;   /* the summed particles [run, p) are kicked together */
+    eval_slots(w, k, end, dt, ev);
+    k = end;
+    for (; p < hi && (slot_start[p + 1] <= k || k == k_hi); p++) {
+      if (defer && low_partner[p] < (size_t)lo) {
+        if (kick)
+          kick_range(w, 0.5 * dt, run, p);
+        run = p + 1;
+        continue;
+      }
+      gather_particle(w, slots, csr_start, csr_entry, dt, p, ev);
+    }
+    if (kick)
+      kick_range(w, 0.5 * dt, run, p);
+    if (k == k_hi)
+      return;
+  }
 }
+/* [/doc:eval-gather] */
 
-/* Steps 5 (and 6) on one thread. */
-ADEM_HOT static void gather(adem_world *w, double dt, int kick, world_events *total)
+/* Steps 4-6 on one thread. */
+ADEM_HOT static void eval_gather(adem_world *w, double dt, int kick, world_events *ev)
 {
-  gather_range(w, dt, kick, 0, (long)w->n, total);
+  if (w->n > 0)   /* (an empty world may never have had a pair list made) */
+    eval_gather_range(w, dt, kick, 0, (long)w->n, 0, ev);
 }
 
 /* Keeps the neighbour search out of the flattened (ADEM_HOT) loops. */
@@ -285,7 +307,7 @@ ADEM_NOINLINE static adem_status rebuild_if_needed(adem_world *w, adem_error *er
 }
 
 /*
- * Steps 3-5 (and 6 if kick is set: see gather()).  dt = 0 evaluates the
+ * Steps 3-5 (and 6 if kick is set: see eval_gather_range()).  dt = 0 evaluates the
  * forces of the current state without advancing any history.
  */
 static adem_status compute_forces(adem_world *w, double dt, int kick,
@@ -295,8 +317,7 @@ static adem_status compute_forces(adem_world *w, double dt, int kick,
   adem_status status = rebuild_if_needed(w, err);
   if (status)
     return status;
-  eval_pairs(w, dt, &ev);
-  gather(w, dt, kick, &ev);
+  eval_gather(w, dt, kick, &ev);
   w->stats.made += ev.made;
   w->stats.broken += ev.broken;
   w->stats.slips += ev.slips;
@@ -348,15 +369,29 @@ ADEM_HOT static void kick_drift(adem_world *w, double dt)
 /* [/doc:kick-drift] */
 
 #ifdef _OPENMP
+/* Step 5 on the particles of [lo, hi) that eval_gather_range() left out
+   (defer set): those with a partner below lo. */
+static void gather_deferred(adem_world *w, double dt, long lo, long hi,
+                            world_events *ev)
+{
+  long p;
+  for (p = lo; p < hi; p++)
+    if (w->low_partner[p] < (size_t)lo)
+      gather_particle(w, w->slots, w->csr_start, w->csr_entry, dt, p, ev);
+}
+
 /* [doc:run-threaded] */
 /*
  * adem_integrate_run()'s steps on several threads, the whole run one
  * parallel region: the same steps as the loop there, each thread on its
- * share of the particles (kick, drift, gather, kick) and of the pair list
- * (forces), with a barrier wherever a thread reads what another wrote --
- * after the drift (the rebuild test and the forces read every position)
- * and after the forces (a particle sums slots that other threads
- * evaluated).  The next step's kick needs none: a thread kicks the
+ * share of the particles (kick, drift, forces, kick) and on the slots
+ * whose i is in that share, with a barrier wherever a thread reads what
+ * another wrote -- after the drift (the rebuild test and the forces read
+ * every position) and after the forces (a particle with a partner in a
+ * lower share sums a slot that another thread evaluated, and until then
+ * that thread reads its velocity).  The second half kick waits for that
+ * barrier too, so that no thread writes a velocity another may be
+ * reading; the next step's first kick needs none: a thread kicks the
  * particles whose forces it has just summed.  The rebuild runs on one
  * thread, whose status every thread reads after the barrier that ends it,
  * so that all leave the loop together.  A parallel region per loop
@@ -374,7 +409,7 @@ ADEM_HOT static adem_status run_threaded(adem_world *w, size_t n_steps, int thre
 #pragma omp parallel num_threads(threads) reduction(+ : made, broken, slips)
   {
     world_events ev = { 0, 0, 0 };
-    long lo, hi, b_lo, b_hi;
+    long lo, hi;
     size_t step;
     thread_range(n, &lo, &hi);
     for (step = 0; step < n_steps; step++) {
@@ -384,10 +419,10 @@ ADEM_HOT static adem_status run_threaded(adem_world *w, size_t n_steps, int thre
       status = rebuild_if_needed(w, err);         /* step 3 */
       if (status != ADEM_OK)
         break;   /* every thread, at the same step */
-      thread_range(eval_items(w), &b_lo, &b_hi);
-      eval_range(w, b_lo, b_hi, dt, &ev);         /* step 4 */
+      eval_gather_range(w, dt, 0, lo, hi, 1, &ev);   /* steps 4, 5 */
 #pragma omp barrier
-      gather_range(w, dt, 1, lo, hi, &ev);        /* steps 5, 6 */
+      gather_deferred(w, dt, lo, hi, &ev);        /* step 5 of the rest */
+      kick_range(w, 0.5 * dt, lo, hi);            /* step 6 */
 #pragma omp master
       {
         w->steps++;

@@ -234,6 +234,8 @@ void adem_world_free(adem_world *world)
   free(world->active);
   free(world->csr_start);
   free(world->csr_entry);
+  free(world->slot_start);
+  free(world->low_partner);
   adem_cells_free(world->cells);
   adem_jkr_table_free(world->table);
   free(world);
@@ -644,6 +646,25 @@ static adem_status build_csr(adem_world *w)
       return ADEM_ENOMEM;
     w->cap_csr = cap;
   }
+  if (w->cap_starts < n + 1) {
+    size_t cap = n + 1 + n / 2 + 16;
+    if (!grow((void **)&w->slot_start, sizeof(size_t), cap) ||
+        !grow((void **)&w->low_partner, sizeof(size_t), cap))
+      return ADEM_ENOMEM;
+    w->cap_starts = cap;
+  }
+  /* Where each particle's own slots begin (the list is sorted by i), and
+     its lowest partner. */
+  for (p = 0, k = 0; p <= n; p++) {
+    while (k < w->n_slots && w->slots[k].i < p)
+      k++;
+    w->slot_start[p] = k;
+  }
+  for (p = 0; p < n; p++)
+    w->low_partner[p] = p;
+  for (k = 0; k < w->n_slots; k++)
+    if (w->slots[k].i < w->low_partner[w->slots[k].j])
+      w->low_partner[w->slots[k].j] = w->slots[k].i;
   /* Count, prefix-sum, then fill in slot order: each particle's entries
      come out in increasing slot order. */
   memset(w->csr_start, 0, (n + 1) * sizeof(size_t));

@@ -16,6 +16,10 @@
  *     in increasing slot order (entry = 2 slot + role, role 0 for i, 1 for
  *     j): summing forces in that order makes the result independent of the
  *     number of threads;
+ *   - slot_start and low_partner, made with the index, say where each
+ *     particle's own slots begin in the list and which of its partners
+ *     comes first: what the contact loop needs to sum a particle's forces
+ *     as soon as its slots are evaluated (integrate.c);
  *   - wall[p] is particle p's contact with the substrate.
  */
 #ifndef ADEM_WORLD_IMPL_H
@@ -78,6 +82,11 @@ struct adem_world {
   size_t cap_spare;
   size_t *csr_start, *csr_entry;
   size_t cap_csr;
+  size_t *slot_start;          /* slot_start[p]: the first slot whose i >= p
+                                  (n + 1 of them) */
+  size_t *low_partner;         /* low_partner[p]: p's lowest partner in the
+                                  list, or p if none is lower (n of them) */
+  size_t cap_starts;
   int need_rebuild;            /* set by add/set_particle */
   int forces_valid;            /* forces of the current state evaluated */
 
