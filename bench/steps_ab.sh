@@ -13,6 +13,7 @@
 # a test.
 set -euo pipefail
 [ $# -ge 2 ] || { echo "usage: $0 BUILD_A BUILD_B [PACKING.h5]" >&2; exit 2; }
+arg_a=$1 arg_b=$2 arg_p=${3:-}
 A=$(readlink -f "$1") B=$(readlink -f "$2")
 OUT=${OUT:-bench/results/steps_ab}
 REPS=${REPS:-2}
@@ -22,7 +23,7 @@ done
 mkdir -p "$OUT"
 packing=${3:-$OUT/packing.h5}
 [ -s "$packing" ] || "$B/tools/adem-deposit" -q sleep=1 -o "$packing" > /dev/null
-commit() { "$1/tools/adem-deposit" --version | awk '{print $NF}'; }
+commit() { "$1/tools/adem-deposit" --version | awk '{print $NF}' | tr -d '()'; }
 ca=$(commit "$A") cb=$(commit "$B")
 csv=$OUT/ab.csv
 echo "build,commit,N,threads,steps,wall_s,particle_steps_per_s,ns_per_particle_step" > "$csv"
@@ -51,4 +52,4 @@ awk -F, 'NR > 1 { k = $3 " " $4; s[$1 " " k] += $8; n[$1 " " k]++; keys[k] = 1 }
       printf "%8d %3d %10.1f %10.1f %7.2f\n", f[1], f[2], a, b, a / b
     }
   }' "$csv" | sort -k1,1n -k2,2n
-echo "# command: REPS=$REPS OUT=$OUT bench/steps_ab.sh $1 $2${3:+ $3}"
+echo "# command: REPS=$REPS OUT=$OUT bench/steps_ab.sh $arg_a $arg_b${arg_p:+ $arg_p}"

@@ -105,22 +105,38 @@ static int run_threads(const adem_world *w)
 #endif
 }
 
-/*
- * The share [*lo, *hi) of n items that the calling thread takes inside a
- * parallel region (all of them outside one): contiguous, as a static
- * schedule would give.
- */
-static void thread_range(long n, long *lo, long *hi)
-{
 #ifdef _OPENMP
-  long t = omp_get_thread_num(), n_t = omp_get_num_threads();
-#else
-  long t = 0, n_t = 1;
-#endif
-  long chunk = n / n_t, extra = n % n_t;
-  *lo = t * chunk + (t < extra ? t : extra);
-  *hi = *lo + chunk + (t < extra ? 1 : 0);
+/* The first particle p whose work before it, slot_start[p] + p (a slot
+   and a particle counted alike), reaches work. */
+static long first_with_work(const adem_world *w, size_t work)
+{
+  long a = 0, b = (long)w->n;   /* the answer is in [a, b] */
+  while (a < b) {
+    long m = a + (b - a) / 2;
+    if (w->slot_start[m] + (size_t)m >= work)
+      b = m;
+    else
+      a = m + 1;
+  }
+  return a;
 }
+
+/*
+ * The share [*lo, *hi) of the particles that the calling thread takes
+ * inside a parallel region: contiguous, with about equal work, a
+ * particle's work being its own slots (those whose i it is) and its own
+ * kicks and sum.  Made anew after each rebuild of the pair list (older
+ * particles, lower in the bed, have more slots of their own).
+ */
+static void thread_share(const adem_world *w, long *lo, long *hi)
+{
+  const size_t t = (size_t)omp_get_thread_num(), n_t = (size_t)omp_get_num_threads();
+  const size_t total = w->n_slots + w->n;
+  *lo = first_with_work(w, total / n_t * t + total % n_t * t / n_t);
+  *hi = t + 1 == n_t ? (long)w->n
+                     : first_with_work(w, total / n_t * (t + 1) + total % n_t * (t + 1) / n_t);
+}
+#endif
 
 /*
  * Step 4 on slots [first, last) of the pair list, events added into *ev.
@@ -403,7 +419,6 @@ ADEM_HOT static adem_status run_threaded(adem_world *w, size_t n_steps, int thre
                                          adem_error *err)
 {
   const double dt = w->def.dt;
-  const long n = (long)w->n;
   adem_status status = ADEM_OK;
   size_t made = 0, broken = 0, slips = 0;
 #pragma omp parallel num_threads(threads) reduction(+ : made, broken, slips)
@@ -411,7 +426,8 @@ ADEM_HOT static adem_status run_threaded(adem_world *w, size_t n_steps, int thre
     world_events ev = { 0, 0, 0 };
     long lo, hi;
     size_t step;
-    thread_range(n, &lo, &hi);
+    size_t rebuilds = w->stats.rebuilds;
+    thread_share(w, &lo, &hi);
     for (step = 0; step < n_steps; step++) {
       kick_drift_range(w, dt, lo, hi);            /* steps 1, 2 */
 #pragma omp barrier
@@ -419,6 +435,12 @@ ADEM_HOT static adem_status run_threaded(adem_world *w, size_t n_steps, int thre
       status = rebuild_if_needed(w, err);         /* step 3 */
       if (status != ADEM_OK)
         break;   /* every thread, at the same step */
+      if (w->stats.rebuilds != rebuilds) {
+        /* New shares; the next first kick uses them too, so that each
+           thread kicks the particles it summed. */
+        rebuilds = w->stats.rebuilds;
+        thread_share(w, &lo, &hi);
+      }
       eval_gather_range(w, dt, 0, lo, hi, 1, &ev);   /* steps 4, 5 */
 #pragma omp barrier
       gather_deferred(w, dt, lo, hi, &ev);        /* step 5 of the rest */
