@@ -13,6 +13,8 @@
 #   SEEDS=2 JOBS=2 bench/rebound_rules.sh
 #   RULES="remove lid" bench/rebound_rules.sh    # some rules only
 #   CASES="w0.1_r1_U10 w30_r50_U10" bench/rebound_rules.sh   # some cases only
+#   CSV_ONLY=1 bench/rebound_rules.sh   # only the csv and table, of the runs there
+#   python3 bench/rebound_table.py       # the table of doc chapter 10, from the csv
 #   LIMIT=default OUT=bench/results/rebound_rules_default_limit \
 #     CASES=w0.1_r1_U1 RULES=remove bench/rebound_rules.sh    # adem's own time limit
 set -euo pipefail
@@ -48,8 +50,10 @@ for seed in $(seq 1 "$SEEDS"); do
     done
   done
 done
-echo "running ${#specs[@]} depositions, $JOBS at a time, into $OUT" >&2
-run_all "${specs[@]}"
+if [ -z "${CSV_ONLY:-}" ]; then
+  echo "running ${#specs[@]} depositions, $JOBS at a time, into $OUT" >&2
+  run_all "${specs[@]}"
+fi
 text_value() {
   sed -n "s/^ *\"$2\": *\"\([^\"]*\)\",*$/\1/p" "$1" | head -n 1
 }
