@@ -59,7 +59,9 @@ text_value() {
 }
 csv="$OUT/rebound_rules.csv"
 {
-  echo "case,rule,seed,U0,Ad,end,packing,time_s,released,left,held,in_flight,reflected,rereleased,phi,Z,wall_s,adem_commit"
+  # resumed > 0: the run was continued from its checkpoint that many
+  # times, and wall_s is of its last process only
+  echo "case,rule,seed,U0,Ad,end,packing,time_s,released,left,held,in_flight,reflected,rereleased,phi,Z,wall_s,adem_commit,resumed"
   for f in "$OUT"/*_s*.json; do   # every run there, also of other calls
     [ -s "$f" ] || continue
     name=$(basename "$f" .json)
@@ -67,11 +69,13 @@ csv="$OUT/rebound_rules.csv"
     U=${case##*_U}
     packing=$(sed -n 's/^ *"packing": *\([a-z]*\),*$/\1/p' "$f")
     commit=$(cat "$OUT/$name.commit" 2>/dev/null || echo unknown)
-    printf '%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n' "$case" "$rule" "$seed" "$U" \
+    resumed=$( [ -f "$OUT/$name.resumed" ] && grep -c . "$OUT/$name.resumed" || echo 0)
+    printf '%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s\n' "$case" "$rule" "$seed" "$U" \
       "$(json_value "$f" Ad)" "$(text_value "$f" end)" "$packing" "$(json_value "$f" time)" \
       "$(json_value "$f" released)" "$(json_value "$f" left)" "$(json_value "$f" held)" \
       "$(json_value "$f" in_flight)" "$(json_value "$f" reflected)" "$(json_value "$f" rereleased)" \
-      "$(json_value "$f" phi)" "$(json_value "$f" Z)" "$(json_value "$f" wall_time)" "$commit"
+      "$(json_value "$f" phi)" "$(json_value "$f" Z)" "$(json_value "$f" wall_time)" "$commit" \
+      "$resumed"
   done
 } > "$csv"
 echo "# the rebound rules on the weakly adhesive cases of Fig. S4 (N = 1000)"
