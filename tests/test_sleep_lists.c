@@ -11,6 +11,11 @@
  * fall asleep and wake in every combination, alone and in groups.  This
  * uses the library's private headers and links it statically
  * (tests/meson.build).
+ *
+ * The same file checks the two arrays the contact loop reads to sum a
+ * particle as soon as its slots are evaluated (slot_start, low_partner:
+ * lib/integrate.c) against their definitions, after every rebuild of a
+ * small deposition without sleeping.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -90,12 +95,86 @@ START_TEST(test_refresh_equals_made_anew)
 }
 END_TEST
 
+/* slot_start and low_partner of world w against their definitions, by
+   brute force over the pair list; returns the pairs seen. */
+static size_t check_pair_index(const adem_world *w, size_t rebuild)
+{
+  size_t p, k;
+  for (p = 0; p <= w->n; p++) {
+    size_t first = w->n_slots;   /* the first slot whose i >= p */
+    for (k = 0; k < w->n_slots; k++)
+      if (w->slots[k].i >= p) {
+        first = k;
+        break;
+      }
+    ck_assert_msg(w->slot_start[p] == first, "rebuild %lu: slot_start[%lu] = %lu, "
+                  "the first slot with i >= %lu is %lu", (unsigned long)rebuild,
+                  (unsigned long)p, (unsigned long)w->slot_start[p],
+                  (unsigned long)p, (unsigned long)first);
+  }
+  for (p = 0; p < w->n; p++) {
+    size_t low = p;
+    for (k = 0; k < w->n_slots; k++) {
+      if (w->slots[k].j == p && w->slots[k].i < low)
+        low = w->slots[k].i;
+      /* what the interleaved loop relies on: every slot of p lies
+         below slot_start[p + 1] */
+      if (w->slots[k].i == p || w->slots[k].j == p)
+        ck_assert_msg(k < w->slot_start[p + 1], "rebuild %lu: slot %lu of particle "
+                      "%lu is not below slot_start[%lu] = %lu", (unsigned long)rebuild,
+                      (unsigned long)k, (unsigned long)p, (unsigned long)(p + 1),
+                      (unsigned long)w->slot_start[p + 1]);
+    }
+    ck_assert_msg(w->low_partner[p] == low, "rebuild %lu: low_partner[%lu] = %lu, "
+                  "its lowest partner is %lu", (unsigned long)rebuild, (unsigned long)p,
+                  (unsigned long)w->low_partner[p], (unsigned long)low);
+  }
+  return w->n_slots;
+}
+
+START_TEST(test_pair_index)
+{
+  adem_world_def wd = adem_world_def_default();
+  adem_deposit_def d = adem_deposit_def_default();
+  adem_deposit *dep;
+  adem_world *w;
+  adem_error err;
+  size_t step, rebuilds = 0, checked = 0, pairs = 0, lower = 0, p;
+  int done = 0;
+  wd.threads = 1;
+  d.N = 80;
+  d.H = 25e-6;
+  d.seed = 3;
+  dep = adem_deposit_alloc(&wd, &d, &err);
+  ck_assert_msg(dep != NULL, "%s", err.message);
+  w = adem_deposit_world(dep);
+  for (step = 0; !done && step < 1000000; step++) {
+    ck_assert_msg(adem_deposit_advance(dep, 1, &err) == ADEM_OK, "%s", err.message);
+    done = adem_deposit_get_progress(dep).end != ADEM_DEPOSIT_RUNNING;
+    if (w->need_rebuild || w->stats.rebuilds == rebuilds)
+      continue;   /* index not current, or not made anew since the last look */
+    rebuilds = w->stats.rebuilds;
+    pairs += check_pair_index(w, rebuilds);
+    for (p = 0; p < w->n; p++)
+      lower += w->low_partner[p] < p;
+    checked++;
+  }
+  ck_assert_msg(done, "the deposition did not end");
+  /* the checks saw many pair lists, with pairs and lower partners in them */
+  ck_assert_msg(checked > 50 && pairs > 1000 && lower > 1000,
+                "%lu pair lists checked, %lu pairs, %lu lower partners",
+                (unsigned long)checked, (unsigned long)pairs, (unsigned long)lower);
+  adem_deposit_free(dep);
+}
+END_TEST
+
 static Suite *sleep_lists_suite(void)
 {
   Suite *s = suite_create("sleep_lists");
   TCase *tc = tcase_create("refresh");
   tcase_set_timeout(tc, 300);
   tcase_add_test(tc, test_refresh_equals_made_anew);
+  tcase_add_test(tc, test_pair_index);
   suite_add_tcase(s, tc);
   return s;
 }
