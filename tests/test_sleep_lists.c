@@ -48,23 +48,30 @@ static void assert_same(const char *what, const size_t *a, size_t n_a,
                   (unsigned long)a[k], (unsigned long)b[k]);
 }
 
-START_TEST(test_refresh_equals_made_anew)
+/* A small bed of 80 spheres on one thread, sleeping on or off. */
+static adem_deposit *small_bed(int sleep, unsigned long seed)
 {
   adem_world_def wd = adem_world_def_default();
   adem_deposit_def d = adem_deposit_def_default();
   adem_deposit *dep;
-  adem_world *w;
   adem_error err;
-  size_t step, flips = 0, incremental = 0;
-  int done = 0;
-  wd.sleep = 1;
+  wd.sleep = sleep;
   wd.threads = 1;
   d.N = 80;
   d.H = 25e-6;
-  d.seed = 5;
+  d.seed = seed;
   dep = adem_deposit_alloc(&wd, &d, &err);
   ck_assert_msg(dep != NULL, "%s", err.message);
-  w = adem_deposit_world(dep);
+  return dep;
+}
+
+START_TEST(test_refresh_equals_made_anew)
+{
+  adem_deposit *dep = small_bed(1, 5);
+  adem_world *w = adem_deposit_world(dep);
+  adem_error err;
+  size_t step, flips = 0, incremental = 0;
+  int done = 0;
   for (step = 0; !done && step < 1000000; step++) {
     size_t *awake, *boundary, *active, n_awake, n_boundary, n_active;
     ck_assert_msg(adem_deposit_advance(dep, 1, &err) == ADEM_OK, "%s", err.message);
@@ -134,20 +141,11 @@ static size_t check_pair_index(const adem_world *w, size_t rebuild)
 
 START_TEST(test_pair_index)
 {
-  adem_world_def wd = adem_world_def_default();
-  adem_deposit_def d = adem_deposit_def_default();
-  adem_deposit *dep;
-  adem_world *w;
+  adem_deposit *dep = small_bed(0, 3);
+  adem_world *w = adem_deposit_world(dep);
   adem_error err;
   size_t step, rebuilds = 0, checked = 0, pairs = 0, lower = 0, p;
   int done = 0;
-  wd.threads = 1;
-  d.N = 80;
-  d.H = 25e-6;
-  d.seed = 3;
-  dep = adem_deposit_alloc(&wd, &d, &err);
-  ck_assert_msg(dep != NULL, "%s", err.message);
-  w = adem_deposit_world(dep);
   for (step = 0; !done && step < 1000000; step++) {
     ck_assert_msg(adem_deposit_advance(dep, 1, &err) == ADEM_OK, "%s", err.message);
     done = adem_deposit_get_progress(dep).end != ADEM_DEPOSIT_RUNNING;
